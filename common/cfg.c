@@ -1,0 +1,962 @@
+#include "cfg.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+#define PI 3.14159265358979323846
+
+/* ---------------------------------------------------------------- tree */
+
+typedef enum { NODE_SCALAR, NODE_MAP, NODE_SEQ } node_kind_t;
+
+typedef struct node node_t;
+
+typedef struct {
+    char *key; /**< NULL in sequences */
+    int line, col;
+    node_t *value;
+} entry_t;
+
+struct node {
+    node_kind_t kind;
+    const char *src; /**< file name or "--set" (not owned) */
+    int line, col;   /**< 1-based */
+    char *text;      /**< scalar text */
+    int quoted;      /**< quoted scalar: a string, never a number */
+    size_t n, cap;
+    entry_t *e;
+};
+
+static node_t *node_new(node_kind_t kind, const char *src, int line, int col)
+{
+    node_t *n = calloc(1, sizeof *n);
+    if (n != NULL) {
+        n->kind = kind;
+        n->src = src;
+        n->line = line;
+        n->col = col;
+    }
+    return n;
+}
+
+static void node_free(node_t *n)
+{
+    if (n == NULL)
+        return;
+    for (size_t i = 0; i < n->n; i++) {
+        free(n->e[i].key);
+        node_free(n->e[i].value);
+    }
+    free(n->e);
+    free(n->text);
+    free(n);
+}
+
+static entry_t *node_push(node_t *n)
+{
+    if (n->n == n->cap) {
+        size_t cap = n->cap ? 2 * n->cap : 8;
+        entry_t *e = realloc(n->e, cap * sizeof *e);
+        if (e == NULL)
+            return NULL;
+        n->e = e;
+        n->cap = cap;
+    }
+    entry_t *e = &n->e[n->n++];
+    memset(e, 0, sizeof *e);
+    return e;
+}
+
+static node_t *map_get(const node_t *map, const char *key, const entry_t **entry)
+{
+    if (map == NULL || map->kind != NODE_MAP)
+        return NULL;
+    for (size_t i = 0; i < map->n; i++)
+        if (strcmp(map->e[i].key, key) == 0) {
+            if (entry != NULL)
+                *entry = &map->e[i];
+            return map->e[i].value;
+        }
+    return NULL;
+}
+
+/* ---------------------------------------------------------------- errors */
+
+#if defined(__GNUC__)
+#define CFG_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define CFG_PRINTF(a, b)
+#endif
+
+static void set_err(cfg_error_t *err, const char *src, int line, int col, const char *path,
+                    const char *fmt, ...) CFG_PRINTF(6, 7);
+
+static void set_err(cfg_error_t *err, const char *src, int line, int col, const char *path,
+                    const char *fmt, ...)
+{
+    char reason[CFG_ERR_MAX / 2];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(reason, sizeof reason, fmt, ap);
+    va_end(ap);
+    snprintf(err->msg, sizeof err->msg, "%s:%d:%d: %s: %s", src, line, col,
+             (path != NULL && path[0] != '\0') ? path : "(document)", reason);
+}
+
+/* Key paths are bounded; a path that does not fit ends in "..." rather than being cut
+ * silently, so a message never names a wrong key. */
+static void mark_truncated(char *out, size_t size, int n)
+{
+    if (n < 0 || (size_t)n >= size) {
+        if (size >= 4)
+            memcpy(out + size - 4, "...", 4);
+    }
+}
+
+static void path_join(char *out, size_t size, const char *base, const char *key)
+{
+    int n =
+        base[0] == '\0' ? snprintf(out, size, "%s", key) : snprintf(out, size, "%s.%s", base, key);
+    mark_truncated(out, size, n);
+}
+
+static void path_index(char *out, size_t size, const char *base, size_t i)
+{
+    int n = snprintf(out, size, "%s.%zu", base, i);
+    mark_truncated(out, size, n);
+}
+
+/* ---------------------------------------------------------------- parsing */
+
+/* Line and column (1-based) of a byte offset, for reader errors: libyaml reports those at
+ * the position it had reached in its decoded buffer, often 1:1, which tells a user nothing. */
+static void offset_to_linecol(const char *text, size_t len, size_t off, int *line, int *col)
+{
+    int l = 1, c = 1;
+    for (size_t i = 0; i < off && i < len; i++) {
+        if (text[i] == '\n') {
+            l++;
+            c = 1;
+        } else if (((unsigned char)text[i] & 0xC0) != 0x80) {
+            c++;
+        }
+    }
+    *line = l;
+    *col = c;
+}
+
+typedef struct {
+    node_t *node;
+    char path[256];
+    char *pending_key; /**< mapping: key read, value not yet */
+    int key_line, key_col;
+} frame_t;
+
+static void frame_path(const frame_t *stack, int depth, char *out, size_t size)
+{
+    if (depth <= 0) {
+        snprintf(out, size, "%s", "");
+        return;
+    }
+    const frame_t *f = &stack[depth - 1];
+    if (f->pending_key != NULL)
+        path_join(out, size, f->path, f->pending_key);
+    else
+        snprintf(out, size, "%s", f->path);
+}
+
+/* Attaches a finished node to the innermost open container. Returns 0 or -1 with err. */
+static int attach(frame_t *stack, int depth, node_t *child, const char *src, cfg_error_t *err,
+                  node_t **root)
+{
+    if (depth == 0) {
+        *root = child;
+        return 0;
+    }
+    frame_t *f = &stack[depth - 1];
+    if (f->node->kind == NODE_SEQ) {
+        entry_t *e = node_push(f->node);
+        if (e == NULL) {
+            node_free(child);
+            set_err(err, src, child->line, child->col, f->path, "out of memory");
+            return -1;
+        }
+        e->value = child;
+        return 0;
+    }
+    if (f->pending_key == NULL) {
+        /* child is a key */
+        if (child->kind != NODE_SCALAR) {
+            set_err(err, src, child->line, child->col, f->path,
+                    "a key must be a plain scalar, not a %s",
+                    child->kind == NODE_MAP ? "mapping" : "sequence");
+            node_free(child);
+            return -1;
+        }
+        const entry_t *first = NULL;
+        if (map_get(f->node, child->text, &first) != NULL) {
+            char p[256];
+            path_join(p, sizeof p, f->path, child->text);
+            set_err(err, src, child->line, child->col, p, "duplicate key (first at line %d)",
+                    first->line);
+            node_free(child);
+            return -1;
+        }
+        f->pending_key = child->text;
+        child->text = NULL;
+        f->key_line = child->line;
+        f->key_col = child->col;
+        node_free(child);
+        return 0;
+    }
+    entry_t *e = node_push(f->node);
+    if (e == NULL) {
+        node_free(child);
+        set_err(err, src, child->line, child->col, f->path, "out of memory");
+        return -1;
+    }
+    e->key = f->pending_key;
+    e->line = f->key_line;
+    e->col = f->key_col;
+    e->value = child;
+    f->pending_key = NULL;
+    return 0;
+}
+
+static int parse_tree(const char *src, const char *text, size_t len, const char *doc, node_t **out,
+                      cfg_error_t *err)
+{
+    yaml_parser_t parser;
+    yaml_event_t ev;
+    frame_t stack[CFG_MAX_DEPTH + 1];
+    int depth = 0, docs = 0, rc = -1, done = 0;
+    node_t *root = NULL;
+
+    *out = NULL;
+    memset(stack, 0, sizeof stack);
+    if (!yaml_parser_initialize(&parser)) {
+        set_err(err, src, 1, 1, doc, "yaml_parser_initialize failed (out of memory)");
+        return -1;
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+
+    while (!done) {
+        if (!yaml_parser_parse(&parser, &ev)) {
+            char p[256];
+            int line = (int)parser.problem_mark.line + 1, col = (int)parser.problem_mark.column + 1;
+            frame_path(stack, depth, p, sizeof p);
+            if (parser.error == YAML_READER_ERROR) {
+                offset_to_linecol(text, len, parser.problem_offset, &line, &col);
+                set_err(err, src, line, col, p[0] ? p : doc, "%s (at byte offset %zu)",
+                        parser.problem ? parser.problem : "invalid input", parser.problem_offset);
+            } else {
+                set_err(err, src, line, col, p[0] ? p : doc, "syntax error: %s%s%s",
+                        parser.problem ? parser.problem : "unknown problem",
+                        parser.context ? " " : "", parser.context ? parser.context : "");
+            }
+            goto out;
+        }
+        const int line = (int)ev.start_mark.line + 1, col = (int)ev.start_mark.column + 1;
+        char p[256];
+        frame_path(stack, depth, p, sizeof p);
+        const char *where = p[0] ? p : doc;
+        const yaml_char_t *anchor = NULL, *tag = NULL;
+        switch (ev.type) {
+        case YAML_SCALAR_EVENT:
+            anchor = ev.data.scalar.anchor;
+            tag = ev.data.scalar.tag;
+            break;
+        case YAML_MAPPING_START_EVENT:
+            anchor = ev.data.mapping_start.anchor;
+            tag = ev.data.mapping_start.tag;
+            break;
+        case YAML_SEQUENCE_START_EVENT:
+            anchor = ev.data.sequence_start.anchor;
+            tag = ev.data.sequence_start.tag;
+            break;
+        default:
+            break;
+        }
+        if (anchor != NULL) {
+            set_err(err, src, line, col, where, "anchors (&%s) are not supported", anchor);
+            goto fail_ev;
+        }
+        if (tag != NULL) {
+            set_err(err, src, line, col, where, "tags (%s) are not supported", tag);
+            goto fail_ev;
+        }
+        switch (ev.type) {
+        case YAML_DOCUMENT_START_EVENT:
+            if (++docs > 1) {
+                set_err(err, src, line, col, doc,
+                        "a second YAML document in one file is not supported");
+                goto fail_ev;
+            }
+            break;
+        case YAML_ALIAS_EVENT:
+            set_err(err, src, line, col, where, "aliases (*%s) are not supported",
+                    ev.data.alias.anchor);
+            goto fail_ev;
+        case YAML_SCALAR_EVENT: {
+            node_t *n = node_new(NODE_SCALAR, src, line, col);
+            if (n == NULL) {
+                set_err(err, src, line, col, where, "out of memory");
+                goto fail_ev;
+            }
+            n->text = malloc(ev.data.scalar.length + 1);
+            if (n->text == NULL) {
+                node_free(n);
+                set_err(err, src, line, col, where, "out of memory");
+                goto fail_ev;
+            }
+            memcpy(n->text, ev.data.scalar.value, ev.data.scalar.length);
+            n->text[ev.data.scalar.length] = '\0';
+            if (strlen(n->text) != ev.data.scalar.length) {
+                node_free(n);
+                set_err(err, src, line, col, where, "NUL character in a value");
+                goto fail_ev;
+            }
+            n->quoted = ev.data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
+            if (attach(stack, depth, n, src, err, &root) != 0)
+                goto fail_ev;
+            break;
+        }
+        case YAML_MAPPING_START_EVENT:
+        case YAML_SEQUENCE_START_EVENT: {
+            if (depth >= CFG_MAX_DEPTH) {
+                set_err(err, src, line, col, where, "nesting deeper than %d levels", CFG_MAX_DEPTH);
+                goto fail_ev;
+            }
+            node_t *n =
+                node_new(ev.type == YAML_MAPPING_START_EVENT ? NODE_MAP : NODE_SEQ, src, line, col);
+            if (n == NULL) {
+                set_err(err, src, line, col, where, "out of memory");
+                goto fail_ev;
+            }
+            frame_t *f = &stack[depth++];
+            memset(f, 0, sizeof *f);
+            f->node = n;
+            snprintf(f->path, sizeof f->path, "%s", where);
+            break;
+        }
+        case YAML_MAPPING_END_EVENT:
+        case YAML_SEQUENCE_END_EVENT: {
+            frame_t *f = &stack[--depth];
+            node_t *n = f->node;
+            f->node = NULL;
+            if (attach(stack, depth, n, src, err, &root) != 0)
+                goto fail_ev;
+            break;
+        }
+        case YAML_STREAM_END_EVENT:
+            done = 1;
+            break;
+        default:
+            break;
+        }
+        yaml_event_delete(&ev);
+        continue;
+    fail_ev:
+        yaml_event_delete(&ev);
+        goto out;
+    }
+    if (root == NULL) {
+        set_err(err, src, 1, 1, doc, "the file is empty (a mapping of keys was expected)");
+        goto out;
+    }
+    if (root->kind != NODE_MAP) {
+        set_err(err, src, root->line, root->col, doc, "the document must be a mapping of keys");
+        goto out;
+    }
+    *out = root;
+    root = NULL;
+    rc = 0;
+out:
+    for (int i = 0; i < depth; i++) {
+        free(stack[i].pending_key);
+        node_free(stack[i].node);
+    }
+    node_free(root);
+    yaml_parser_delete(&parser);
+    return rc;
+}
+
+/* ---------------------------------------------------------------- overrides */
+
+int cfg_overrides_add(cfg_overrides_t *ovr, const char *arg, cfg_error_t *err)
+{
+    const char *eq = strchr(arg, '=');
+    const char *dot = strchr(arg, '.');
+    if (ovr->n >= CFG_MAX_OVERRIDES) {
+        snprintf(err->msg, sizeof err->msg, "--set %s: more than %d overrides", arg,
+                 CFG_MAX_OVERRIDES);
+        return -1;
+    }
+    if (eq == NULL || dot == NULL || dot > eq || dot == arg || eq == dot + 1) {
+        snprintf(err->msg, sizeof err->msg,
+                 "--set %s: expected doc.key.path=value (for example vehicle.mass.W=300)", arg);
+        return -1;
+    }
+    size_t ldoc = (size_t)(dot - arg), lpath = (size_t)(eq - dot - 1), lval = strlen(eq + 1);
+    if (ldoc >= sizeof ovr->item[0].doc || lpath >= sizeof ovr->item[0].path ||
+        lval >= sizeof ovr->item[0].value) {
+        snprintf(err->msg, sizeof err->msg, "--set %s: key path or value too long", arg);
+        return -1;
+    }
+    memcpy(ovr->item[ovr->n].doc, arg, ldoc);
+    ovr->item[ovr->n].doc[ldoc] = '\0';
+    memcpy(ovr->item[ovr->n].path, dot + 1, lpath);
+    ovr->item[ovr->n].path[lpath] = '\0';
+    memcpy(ovr->item[ovr->n].value, eq + 1, lval + 1);
+    ovr->item[ovr->n].value_col = (int)(eq - arg) + 2;
+    ovr->item[ovr->n].used = 0;
+    ovr->n++;
+    return 0;
+}
+
+int cfg_overrides_check_used(const cfg_overrides_t *ovr, const char *known, cfg_error_t *err)
+{
+    for (size_t i = 0; ovr != NULL && i < ovr->n; i++)
+        if (!ovr->item[i].used) {
+            snprintf(err->msg, sizeof err->msg,
+                     "--set:1:1: %s.%s: no document '%s' is read by this program (it reads: %s)",
+                     ovr->item[i].doc, ovr->item[i].path, ovr->item[i].doc, known);
+            return -1;
+        }
+    return 0;
+}
+
+static int apply_override(node_t *root, const char *doc, const char *path, const char *value,
+                          int value_col, cfg_error_t *err)
+{
+    char buf[256], full[256];
+    snprintf(buf, sizeof buf, "%s", path);
+    snprintf(full, sizeof full, "%s.%s", doc, path);
+    node_t *cur = root;
+    char *save = NULL;
+    char *tok = strtok_r(buf, ".", &save);
+    while (tok != NULL) {
+        char *next = strtok_r(NULL, ".", &save);
+        node_t *child = NULL;
+        if (cur->kind == NODE_MAP) {
+            child = map_get(cur, tok, NULL);
+            if (child == NULL) {
+                entry_t *e = node_push(cur);
+                if (e == NULL)
+                    goto oom;
+                e->key = strdup(tok);
+                e->line = 1;
+                e->col = 1;
+                e->value = child = node_new(next ? NODE_MAP : NODE_SCALAR, "--set", 1, value_col);
+                if (e->key == NULL || child == NULL)
+                    goto oom;
+            }
+        } else if (cur->kind == NODE_SEQ) {
+            char *end = NULL;
+            errno = 0;
+            unsigned long idx = strtoul(tok, &end, 10);
+            if (errno != 0 || end == tok || *end != '\0' || idx >= cur->n) {
+                set_err(err, "--set", 1, 1, full, "'%s' is not an index of a list of %zu items",
+                        tok, cur->n);
+                return -1;
+            }
+            child = cur->e[idx].value;
+        } else {
+            set_err(err, "--set", 1, 1, full, "'%s' has no keys below it", tok);
+            return -1;
+        }
+        if (next == NULL) {
+            if (child->kind != NODE_SCALAR) {
+                set_err(err, "--set", 1, value_col, full,
+                        "is a %s; --set replaces single values only",
+                        child->kind == NODE_MAP ? "mapping" : "list");
+                return -1;
+            }
+            char *t = strdup(value);
+            if (t == NULL)
+                goto oom;
+            free(child->text);
+            child->text = t;
+            child->quoted = 0;
+            child->src = "--set";
+            child->line = 1;
+            child->col = value_col;
+        }
+        cur = child;
+        tok = next;
+    }
+    return 0;
+oom:
+    set_err(err, "--set", 1, 1, full, "out of memory");
+    return -1;
+}
+
+/* ---------------------------------------------------------------- mapping */
+
+static const char *type_name(cfg_type_t t)
+{
+    switch (t) {
+    case CFG_T_DOUBLE:
+    case CFG_T_DEG:
+        return "a number";
+    case CFG_T_INT:
+    case CFG_T_UINT64:
+        return "a whole number";
+    case CFG_T_BOOL:
+        return "true or false";
+    case CFG_T_STRING:
+        return "a string";
+    case CFG_T_ENUM:
+        return "one of the names listed";
+    case CFG_T_STRUCT:
+        return "a mapping";
+    case CFG_T_LIST:
+        return "a list of mappings";
+    case CFG_T_DARRAY:
+        return "a list of numbers";
+    }
+    return "?";
+}
+
+static const char *kind_name(const node_t *n)
+{
+    if (n->kind == NODE_MAP)
+        return "a mapping";
+    if (n->kind == NODE_SEQ)
+        return "a list";
+    if (n->text[0] == '\0')
+        return "an empty value";
+    return n->quoted ? "a quoted string" : "a scalar";
+}
+
+static int parse_number(const node_t *n, double *v, const char *path, const char *unit,
+                        cfg_error_t *err)
+{
+    if (n->kind != NODE_SCALAR || n->quoted || n->text[0] == '\0') {
+        set_err(err, n->src, n->line, n->col, path, "expected a number%s%s, got %s",
+                unit && unit[0] ? " in " : "", unit ? unit : "", kind_name(n));
+        return -1;
+    }
+    char *end = NULL;
+    errno = 0;
+    double x = strtod(n->text, &end);
+    if (end == n->text || *end != '\0') {
+        const char *t = n->text;
+        if (strcmp(t, ".nan") == 0 || strcmp(t, ".NaN") == 0 || strcmp(t, ".inf") == 0 ||
+            strcmp(t, "-.inf") == 0 || strcmp(t, ".Inf") == 0 || strcmp(t, "-.Inf") == 0)
+            set_err(err, n->src, n->line, n->col, path, "value must be finite, got '%s'", t);
+        else
+            set_err(err, n->src, n->line, n->col, path, "expected a number%s%s, got '%s'",
+                    unit && unit[0] ? " in " : "", unit ? unit : "", t);
+        return -1;
+    }
+    if (!isfinite(x)) {
+        set_err(err, n->src, n->line, n->col, path, "value must be finite, got '%s'", n->text);
+        return -1;
+    }
+    *v = x;
+    return 0;
+}
+
+static int check_range(const cfg_field_t *f, double v, const node_t *n, const char *path,
+                       cfg_error_t *err)
+{
+    const char *u = f->unit ? f->unit : "";
+    if (f->flags & CFG_HAS_LO) {
+        int bad = (f->flags & CFG_LO_EXCL) ? !(v > f->lo) : !(v >= f->lo);
+        if (bad) {
+            set_err(err, n->src, n->line, n->col, path, "%g%s%s is out of range: must be %s %g%s%s",
+                    v, u[0] ? " " : "", u, (f->flags & CFG_LO_EXCL) ? ">" : ">=", f->lo,
+                    u[0] ? " " : "", u);
+            return -1;
+        }
+    }
+    if (f->flags & CFG_HAS_HI) {
+        int bad = (f->flags & CFG_HI_EXCL) ? !(v < f->hi) : !(v <= f->hi);
+        if (bad) {
+            set_err(err, n->src, n->line, n->col, path, "%g%s%s is out of range: must be %s %g%s%s",
+                    v, u[0] ? " " : "", u, (f->flags & CFG_HI_EXCL) ? "<" : "<=", f->hi,
+                    u[0] ? " " : "", u);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static void *member(void *obj, size_t off)
+{
+    return (char *)obj + off;
+}
+
+static const void *cmember(const void *obj, size_t off)
+{
+    return (const char *)obj + off;
+}
+
+void cfg_defaults(const cfg_schema_t *s, void *out)
+{
+    for (size_t i = 0; i < s->nfields; i++) {
+        const cfg_field_t *f = &s->fields[i];
+        void *m = member(out, f->off);
+        switch (f->type) {
+        case CFG_T_DOUBLE:
+            *(double *)m = f->def;
+            break;
+        case CFG_T_DEG:
+            *(double *)m = f->def * PI / 180.0;
+            break;
+        case CFG_T_INT:
+        case CFG_T_BOOL:
+        case CFG_T_ENUM:
+            *(int *)m = (int)f->def;
+            break;
+        case CFG_T_UINT64:
+            *(uint64_t *)m = (uint64_t)f->def;
+            break;
+        case CFG_T_STRING:
+            ((char *)m)[0] = '\0';
+            break;
+        case CFG_T_STRUCT:
+            cfg_defaults(f->sub, m);
+            break;
+        case CFG_T_LIST:
+        case CFG_T_DARRAY:
+            *(size_t *)member(out, f->count_off) = 0;
+            break;
+        }
+    }
+}
+
+static int map_struct(const cfg_schema_t *s, const node_t *map, void *out, const char *path,
+                      cfg_error_t *err);
+
+/* Location of a key path relative to a mapping node, for validator messages. */
+static const node_t *locate(const node_t *map, const char *rel)
+{
+    char buf[128];
+    snprintf(buf, sizeof buf, "%s", rel);
+    const node_t *cur = map;
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, ".", &save); tok != NULL; tok = strtok_r(NULL, ".", &save)) {
+        const node_t *next = NULL;
+        if (cur->kind == NODE_MAP) {
+            next = map_get(cur, tok, NULL);
+        } else if (cur->kind == NODE_SEQ) {
+            char *end = NULL;
+            unsigned long idx = strtoul(tok, &end, 10);
+            if (*end == '\0' && idx < cur->n)
+                next = cur->e[idx].value;
+        }
+        if (next == NULL)
+            return cur;
+        cur = next;
+    }
+    return cur;
+}
+
+static int map_field(const cfg_field_t *f, const node_t *n, void *obj, const char *path,
+                     cfg_error_t *err)
+{
+    void *m = member(obj, f->off);
+    double v;
+    switch (f->type) {
+    case CFG_T_DOUBLE:
+    case CFG_T_DEG:
+        if (parse_number(n, &v, path, f->unit, err) != 0 || check_range(f, v, n, path, err) != 0)
+            return -1;
+        *(double *)m = f->type == CFG_T_DEG ? v * PI / 180.0 : v;
+        return 0;
+    case CFG_T_INT:
+    case CFG_T_UINT64: {
+        if (n->kind != NODE_SCALAR || n->quoted || n->text[0] == '\0') {
+            set_err(err, n->src, n->line, n->col, path, "expected a whole number, got %s",
+                    kind_name(n));
+            return -1;
+        }
+        char *end = NULL;
+        errno = 0;
+        if (f->type == CFG_T_UINT64) {
+            if (n->text[0] == '-') {
+                set_err(err, n->src, n->line, n->col, path,
+                        "expected a whole number >= 0, got '%s'", n->text);
+                return -1;
+            }
+            unsigned long long u = strtoull(n->text, &end, 10);
+            if (errno != 0 || end == n->text || *end != '\0') {
+                set_err(err, n->src, n->line, n->col, path,
+                        "expected a whole number below 2^64, got '%s'", n->text);
+                return -1;
+            }
+            *(uint64_t *)m = (uint64_t)u;
+            return 0;
+        }
+        long long x = strtoll(n->text, &end, 10);
+        if (errno != 0 || end == n->text || *end != '\0' || x < -2147483647LL || x > 2147483647LL) {
+            set_err(err, n->src, n->line, n->col, path, "expected a whole number, got '%s'",
+                    n->text);
+            return -1;
+        }
+        if (check_range(f, (double)x, n, path, err) != 0)
+            return -1;
+        *(int *)m = (int)x;
+        return 0;
+    }
+    case CFG_T_BOOL:
+        if (n->kind == NODE_SCALAR && !n->quoted && strcmp(n->text, "true") == 0) {
+            *(int *)m = 1;
+            return 0;
+        }
+        if (n->kind == NODE_SCALAR && !n->quoted && strcmp(n->text, "false") == 0) {
+            *(int *)m = 0;
+            return 0;
+        }
+        set_err(err, n->src, n->line, n->col, path, "expected true or false, got %s%s%s%s",
+                n->kind == NODE_SCALAR ? "'" : "", n->kind == NODE_SCALAR ? n->text : kind_name(n),
+                n->kind == NODE_SCALAR ? "'" : "", "");
+        return -1;
+    case CFG_T_STRING:
+        if (n->kind != NODE_SCALAR) {
+            set_err(err, n->src, n->line, n->col, path, "expected a string, got %s", kind_name(n));
+            return -1;
+        }
+        if (strlen(n->text) >= f->str_size) {
+            set_err(err, n->src, n->line, n->col, path, "string longer than %zu characters",
+                    f->str_size - 1);
+            return -1;
+        }
+        memcpy(m, n->text, strlen(n->text) + 1);
+        return 0;
+    case CFG_T_ENUM: {
+        char list[256] = "";
+        if (n->kind == NODE_SCALAR) {
+            for (int i = 0; f->names[i] != NULL; i++)
+                if (strcmp(n->text, f->names[i]) == 0) {
+                    *(int *)m = i;
+                    return 0;
+                }
+        }
+        for (int i = 0; f->names[i] != NULL; i++) {
+            size_t l = strlen(list);
+            snprintf(list + l, sizeof list - l, "%s%s", i ? ", " : "", f->names[i]);
+        }
+        set_err(err, n->src, n->line, n->col, path, "expected one of %s, got %s%s%s", list,
+                n->kind == NODE_SCALAR ? "'" : "", n->kind == NODE_SCALAR ? n->text : kind_name(n),
+                n->kind == NODE_SCALAR ? "'" : "");
+        return -1;
+    }
+    case CFG_T_STRUCT:
+        if (n->kind != NODE_MAP) {
+            set_err(err, n->src, n->line, n->col, path, "expected a mapping, got %s", kind_name(n));
+            return -1;
+        }
+        return map_struct(f->sub, n, m, path, err);
+    case CFG_T_LIST:
+    case CFG_T_DARRAY: {
+        if (n->kind != NODE_SEQ) {
+            set_err(err, n->src, n->line, n->col, path, "expected %s, got %s", type_name(f->type),
+                    kind_name(n));
+            return -1;
+        }
+        if (n->n > f->max_elems) {
+            set_err(err, n->src, n->line, n->col, path, "%zu items, at most %zu allowed", n->n,
+                    f->max_elems);
+            return -1;
+        }
+        if ((f->flags & CFG_HAS_LO) && (double)n->n < f->lo) {
+            set_err(err, n->src, n->line, n->col, path, "%zu items, at least %g needed", n->n,
+                    f->lo);
+            return -1;
+        }
+        for (size_t i = 0; i < n->n; i++) {
+            char p[256];
+            path_index(p, sizeof p, path, i);
+            const node_t *item = n->e[i].value;
+            if (f->type == CFG_T_DARRAY) {
+                if (parse_number(item, &((double *)m)[i], p, f->unit, err) != 0)
+                    return -1;
+                continue;
+            }
+            void *elem = (char *)m + i * f->elem_size;
+            cfg_defaults(f->sub, elem);
+            if (item->kind != NODE_MAP) {
+                set_err(err, item->src, item->line, item->col, p, "expected a mapping, got %s",
+                        kind_name(item));
+                return -1;
+            }
+            if (map_struct(f->sub, item, elem, p, err) != 0)
+                return -1;
+        }
+        *(size_t *)member(obj, f->count_off) = n->n;
+        return 0;
+    }
+    }
+    return -1;
+}
+
+static int map_struct(const cfg_schema_t *s, const node_t *map, void *out, const char *path,
+                      cfg_error_t *err)
+{
+    /* unknown keys first: a misspelt key is the likeliest mistake and explains a "missing" one */
+    for (size_t i = 0; i < map->n; i++) {
+        const entry_t *e = &map->e[i];
+        size_t j;
+        for (j = 0; j < s->nfields; j++)
+            if (strcmp(e->key, s->fields[j].key) == 0)
+                break;
+        if (j == s->nfields) {
+            char p[256], list[400] = "";
+            path_join(p, sizeof p, path, e->key);
+            for (j = 0; j < s->nfields; j++) {
+                size_t l = strlen(list);
+                if (l + strlen(s->fields[j].key) + 8 >= sizeof list) {
+                    snprintf(list + l, sizeof list - l, ", ...");
+                    break;
+                }
+                snprintf(list + l, sizeof list - l, "%s%s", j ? ", " : "", s->fields[j].key);
+            }
+            set_err(err, e->value->src == map->src ? map->src : e->value->src, e->line, e->col, p,
+                    "unknown key (known keys here: %s)", list);
+            return -1;
+        }
+    }
+    for (size_t j = 0; j < s->nfields; j++) {
+        const cfg_field_t *f = &s->fields[j];
+        char p[256];
+        path_join(p, sizeof p, path, f->key);
+        const node_t *n = map_get(map, f->key, NULL);
+        if (n == NULL) {
+            if (f->flags & CFG_REQ) {
+                set_err(err, map->src, map->line, map->col, p, "required key is missing%s%s%s",
+                        f->unit && f->unit[0] ? " (a value in " : "", f->unit ? f->unit : "",
+                        f->unit && f->unit[0] ? ")" : "");
+                return -1;
+            }
+            continue;
+        }
+        if (map_field(f, n, out, p, err) != 0)
+            return -1;
+    }
+    if (s->validate != NULL) {
+        cfg_invalid_t inv;
+        memset(&inv, 0, sizeof inv);
+        if (s->validate(out, &inv) != 0) {
+            char p[256];
+            const node_t *at = inv.key[0] ? locate(map, inv.key) : map;
+            if (inv.key[0])
+                path_join(p, sizeof p, path, inv.key);
+            else
+                snprintf(p, sizeof p, "%s", path);
+            set_err(err, at->src, at->line, at->col, p, "%s", inv.reason);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int validate_rec(const cfg_schema_t *s, const void *obj, const char *path, cfg_error_t *err)
+{
+    for (size_t j = 0; j < s->nfields; j++) {
+        const cfg_field_t *f = &s->fields[j];
+        char p[256];
+        path_join(p, sizeof p, path, f->key);
+        if (f->type == CFG_T_STRUCT && validate_rec(f->sub, cmember(obj, f->off), p, err) != 0)
+            return -1;
+        if (f->type == CFG_T_LIST) {
+            size_t cnt = *(const size_t *)cmember(obj, f->count_off);
+            for (size_t i = 0; i < cnt; i++) {
+                char pi[256];
+                path_index(pi, sizeof pi, p, i);
+                if (validate_rec(f->sub, (const char *)cmember(obj, f->off) + i * f->elem_size, pi,
+                                 err) != 0)
+                    return -1;
+            }
+        }
+    }
+    if (s->validate != NULL) {
+        cfg_invalid_t inv;
+        memset(&inv, 0, sizeof inv);
+        if (s->validate(obj, &inv) != 0) {
+            char p[256];
+            if (inv.key[0])
+                path_join(p, sizeof p, path, inv.key);
+            else
+                snprintf(p, sizeof p, "%s", path);
+            snprintf(err->msg, sizeof err->msg, "%s: %s", p, inv.reason);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int cfg_validate(const cfg_schema_t *schema, const void *obj, const char *doc, cfg_error_t *err)
+{
+    return validate_rec(schema, obj, doc, err);
+}
+
+int cfg_load_string(const char *name, const char *text, size_t len, const char *doc,
+                    const cfg_schema_t *schema, void *out, cfg_overrides_t *ovr, cfg_error_t *err)
+{
+    node_t *root = NULL;
+    cfg_defaults(schema, out);
+    if (len > CFG_MAX_FILE_BYTES) {
+        set_err(err, name, 1, 1, doc, "file is %zu bytes, larger than the %d accepted", len,
+                CFG_MAX_FILE_BYTES);
+        return -1;
+    }
+    if (parse_tree(name, text, len, doc, &root, err) != 0)
+        return -1;
+    for (size_t i = 0; ovr != NULL && i < ovr->n; i++) {
+        if (strcmp(ovr->item[i].doc, doc) != 0)
+            continue;
+        ovr->item[i].used = 1;
+        if (apply_override(root, doc, ovr->item[i].path, ovr->item[i].value, ovr->item[i].value_col,
+                           err) != 0) {
+            node_free(root);
+            return -1;
+        }
+    }
+    int rc = map_struct(schema, root, out, doc, err);
+    node_free(root);
+    if (rc != 0)
+        cfg_defaults(schema, out);
+    return rc;
+}
+
+int cfg_load_file(const char *path, const char *doc, const cfg_schema_t *schema, void *out,
+                  cfg_overrides_t *ovr, cfg_error_t *err)
+{
+    cfg_defaults(schema, out);
+    FILE *fp = fopen(path, "rb");
+    if (fp == NULL) {
+        set_err(err, path, 0, 0, doc, "cannot open: %s", strerror(errno));
+        return -1;
+    }
+    char *buf = malloc(CFG_MAX_FILE_BYTES + 1);
+    if (buf == NULL) {
+        fclose(fp);
+        set_err(err, path, 0, 0, doc, "out of memory");
+        return -1;
+    }
+    size_t len = fread(buf, 1, CFG_MAX_FILE_BYTES + 1, fp);
+    int rd_err = ferror(fp);
+    fclose(fp);
+    if (rd_err) {
+        free(buf);
+        set_err(err, path, 0, 0, doc, "read error");
+        return -1;
+    }
+    if (len > CFG_MAX_FILE_BYTES) {
+        free(buf);
+        set_err(err, path, 1, 1, doc, "file is larger than the %d bytes accepted",
+                CFG_MAX_FILE_BYTES);
+        return -1;
+    }
+    int rc = cfg_load_string(path, buf, len, doc, schema, out, ovr, err);
+    free(buf);
+    return rc;
+}

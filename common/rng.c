@@ -1,0 +1,62 @@
+#include "rng.h"
+
+#include <math.h>
+
+static uint64_t splitmix64(uint64_t *x)
+{
+    uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+static uint64_t rotl(uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
+
+void rng_seed(rng_t *self, uint64_t seed)
+{
+    uint64_t x = seed;
+    for (int i = 0; i < 4; i++)
+        self->s[i] = splitmix64(&x);
+    self->spare = 0.0;
+    self->has_spare = 0;
+}
+
+uint64_t rng_next(rng_t *self)
+{
+    uint64_t *s = self->s;
+    const uint64_t result = rotl(s[1] * 5, 7) * 9;
+    const uint64_t t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return result;
+}
+
+double rng_uniform(rng_t *self)
+{
+    return (double)(rng_next(self) >> 11) * 0x1.0p-53;
+}
+
+double rng_normal(rng_t *self)
+{
+    if (self->has_spare) {
+        self->has_spare = 0;
+        return self->spare;
+    }
+    double u, v, s;
+    do {
+        u = 2.0 * rng_uniform(self) - 1.0;
+        v = 2.0 * rng_uniform(self) - 1.0;
+        s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = sqrt(-2.0 * log(s) / s);
+    self->spare = v * f;
+    self->has_spare = 1;
+    return u * f;
+}

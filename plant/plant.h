@@ -1,0 +1,100 @@
+/**
+ * @file plant.h
+ * @brief The simulated vehicle advanced one sample period at a time.
+ *
+ * Used by auv-sim, the GA's fitness runs and auv-plant alike: the model (model.h) with plant
+ * uncertainty, the actuator stage, the seeded disturbance and sensor noise, and the
+ * integrator. Commands are held over each period (ZOH).
+ */
+#ifndef AUV_PLANT_H
+#define AUV_PLANT_H
+
+#include <stdio.h>
+
+#include "actuator.h"
+#include "cfg.h"
+#include "disturbance.h"
+#include "integrator.h"
+#include "model.h"
+#include "noise.h"
+
+/** How the plant is simulated (config/plant.yaml, document "plant"). */
+typedef struct {
+    double sample_period; /**< control and logging period [s] */
+    integ_params_t integ; /**< integrator and tolerances */
+} plant_settings_t;
+
+/** What a run does to the vehicle (the `plant:` block of a maneuver or scenario). */
+typedef struct {
+    model_uncertainty_t unc;    /**< mass and inertia multipliers of the simulated vehicle */
+    char disturbance_file[256]; /**< YAML file of tau_d terms, relative to the run file; "" none */
+    dist_params_t dist;         /**< loaded from disturbance_file (no YAML key of its own) */
+    double current_ned[3];      /**< constant current, NED [m/s] (YAML: current.north ...) */
+    noise_params_t noise;       /**< sensor noise of the measured state */
+} plant_env_t;
+
+extern const cfg_schema_t plant_settings_schema;
+extern const cfg_schema_t plant_env_schema;
+
+/**
+ * Loads env->disturbance_file (resolved against the directory of `run_file`) as document
+ * "disturbance". No file: no disturbance. 0, or -1 with err.
+ */
+int plant_env_load_disturbance(plant_env_t *env, const char *run_file, cfg_overrides_t *ovr,
+                               cfg_error_t *err);
+
+/** One logged sample: what the CSV holds. */
+typedef struct {
+    double t;           /**< [s] */
+    double x[MODEL_NX]; /**< true state [m, rad, m/s, rad/s] */
+    double rudder;      /**< applied rudder angle [rad] */
+    double elevator;    /**< applied stern plane angle [rad] */
+    double thrust;      /**< applied thrust [N] */
+    fin_cmd_t cmd;      /**< command as issued [rad, rad, N] */
+    double d_surge;     /**< disturbance force at t [N] */
+    double d_sway;      /**< [N] */
+    unsigned act_flags; /**< ACT_* of the last sample */
+} plant_sample_t;
+
+typedef struct {
+    model_t model;
+    actuator_t act;
+    dist_t dist;
+    noise_t noise;
+    integ_t integ;
+    plant_settings_t set;
+    double current_ned[3];
+    int lag;      /**< 1 when the fins have servo lag (ODE states 12, 13) */
+    int n;        /**< ODE dimension, 12 or 14 */
+    long k;       /**< samples completed */
+    double t0, t; /**< start and current time [s] */
+    double y[MODEL_NX + 2];
+    fin_cmd_t cmd;   /**< last command issued */
+    fin_cmd_t servo; /**< actuator output held over the current period */
+    unsigned act_flags;
+    double u_prev[5]; /**< held inputs of the previous period, for re-init decisions */
+    char err[768];    /**< why the last plant_step failed */
+} plant_t;
+
+/**
+ * @param x0 initial state; fins start at zero, thrust at X_prop.
+ * @return 0, or a negative code (logged at the failing call).
+ */
+int plant_init(plant_t *self, const model_params_t *vehicle, const plant_settings_t *set,
+               const plant_env_t *env, double t0, const double x0[MODEL_NX]);
+/**
+ * Holds `cmd` (through the actuator stage) over [t, t + dt] and integrates.
+ * @return 0, or -1 with self->err naming the time, the integrator's flag and the state.
+ */
+int plant_step(plant_t *self, const fin_cmd_t *cmd);
+/** The current true state and inputs. */
+void plant_sample(const plant_t *self, plant_sample_t *out);
+/** The measured state (true state plus sensor noise). */
+void plant_measure(plant_t *self, double y[MODEL_NX]);
+void plant_free(plant_t *self);
+
+/** CSV of a run: header `t,x,y,z,phi,theta,psi,u,v,w,p,q,r,rudder,elevator,thrust,...`. */
+void plant_csv_header(FILE *fp);
+void plant_csv_row(FILE *fp, const plant_sample_t *s);
+
+#endif

@@ -1,0 +1,2 @@
+# schema: maneuver
+# expect: 1:1: maneuver: the file is empty

@@ -1,0 +1,19 @@
+#include <stdlib.h>
+
+#include "log.h"
+#include "suites.h"
+
+int main(void)
+{
+    log_set_level(LOG_QUIET); /* failure paths are tested on purpose; keep the output clean */
+    SRunner *sr = srunner_create(cfg_suite());
+    srunner_add_suite(sr, rng_suite());
+    srunner_add_suite(sr, model_suite());
+    srunner_add_suite(sr, integrator_suite());
+    srunner_add_suite(sr, disturbance_suite());
+    srunner_add_suite(sr, plant_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    const int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,18 @@
+/* The Check suites, one per module; run_tests.c runs them all. */
+#ifndef AUV_TEST_SUITES_H
+#define AUV_TEST_SUITES_H
+
+#include <check.h>
+
+/* Tests run from tests/ (make check); config and fixtures are found relative to it. */
+#define CONFIG_DIR "../config"
+#define DATA_DIR   "data"
+
+Suite *cfg_suite(void);
+Suite *rng_suite(void);
+Suite *model_suite(void);
+Suite *integrator_suite(void);
+Suite *disturbance_suite(void);
+Suite *plant_suite(void);
+
+#endif

@@ -1,0 +1,37 @@
+#!/bin/sh
+# Installs the Debian packages auv-smc needs when any is missing (apt-get; as root or sudo).
+#   tools/deps.sh               install what is missing, saying what
+#   tools/deps.sh --if-missing  the same, silent when everything is there (make check/demo)
+#   tools/deps.sh --list        print the package list
+set -eu
+PKGS="build-essential pkg-config libyaml-dev libsundials-dev liblapacke-dev check \
+liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jre-headless gnuplot-nox \
+rt-tests nftables xvfb iproute2 clang-format"
+
+if [ "${1:-}" = "--list" ]; then
+    echo $PKGS
+    exit 0
+fi
+missing=""
+for p in $PKGS; do
+    st=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+    [ "$st" = "installed" ] || missing="$missing $p"
+done
+if [ -z "$missing" ]; then
+    [ "${1:-}" = "--if-missing" ] || echo "deps: all packages present"
+    exit 0
+fi
+echo "deps: installing:$missing"
+if [ "$(id -u)" -eq 0 ]; then
+    SUDO=""
+elif command -v sudo >/dev/null 2>&1; then
+    SUDO="sudo"
+else
+    echo "deps: missing packages and not root (no sudo): apt-get install$missing" >&2
+    exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing >/dev/null
+echo "deps: done"

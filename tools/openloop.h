@@ -1,0 +1,53 @@
+/**
+ * @file openloop.h
+ * @brief The seed's open-loop maneuvers (section 2.4, Fig. 2): direct course, zig-zag, turning.
+ */
+#ifndef AUV_OPENLOOP_H
+#define AUV_OPENLOOP_H
+
+#include "actuator.h"
+#include "cfg.h"
+#include "model.h"
+#include "plant.h"
+
+typedef enum { OL_DIRECT = 0, OL_ZIGZAG = 1, OL_TURNING = 2 } openloop_kind_t;
+
+/** Initial state of a run. */
+typedef struct {
+    double x, y, z;         /**< NED position [m] */
+    double phi, theta, psi; /**< attitude [rad] (YAML: *_deg) */
+    double u;               /**< surge speed [m/s]; NaN (key absent) = the trim speed */
+} run_initial_t;
+
+/** A maneuver file (config/maneuver/\*.yaml, document "maneuver"). */
+typedef struct {
+    int kind;              /**< openloop_kind_t */
+    double duration;       /**< run length [s] */
+    double start;          /**< time the fin program starts [s] */
+    double rudder;         /**< rudder deflection of the program [rad] */
+    double elevator;       /**< elevator held during the program [rad] */
+    double switch_heading; /**< zig-zag: heading deviation that toggles the rudder [rad] */
+    run_initial_t initial;
+    plant_env_t plant; /**< uncertainty, disturbance, current, noise */
+} maneuver_t;
+
+extern const cfg_schema_t run_initial_schema;
+extern const cfg_schema_t maneuver_schema;
+
+/** Fills x0 from the initial block; u NaN becomes the trim speed of `vehicle`. */
+void run_initial_state(const run_initial_t *ini, const model_params_t *vehicle,
+                       double x0[MODEL_NX]);
+
+typedef struct {
+    maneuver_t m;
+    double psi0;   /**< heading when the program started [rad] */
+    double rudder; /**< current zig-zag rudder [rad] */
+    int started;
+    double thrust; /**< held thrust [N] */
+} openloop_t;
+
+void openloop_init(openloop_t *self, const maneuver_t *m, double thrust);
+/** Fin command for the sample at time t given the state x. */
+void openloop_step(openloop_t *self, double t, const double x[MODEL_NX], fin_cmd_t *cmd);
+
+#endif

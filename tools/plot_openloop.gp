@@ -1,0 +1,43 @@
+# Open-loop maneuvers, like the seed's Fig. 2: the three tests overlaid.
+# gnuplot -e "dir='out/demo'; out='out/demo/openloop.png'" tools/plot_openloop.gp
+# Reads dir/openloop-{direct,zigzag,turning}.csv (SI units, radians); plots degrees.
+if (!exists("dir")) dir = 'out/demo'
+if (!exists("out")) out = dir.'/openloop.png'
+set terminal pngcairo size 1500,950 font ",10"
+set output out
+set datafile separator ','
+set key autotitle columnhead
+r2d = 180.0 / pi
+f(k) = dir.'/openloop-'.k.'.csv'
+kinds = "direct zigzag turning"
+names = "'direct course' 'zig-zag' 'turning'"
+set style line 1 lc rgb '#000000' lw 2.5
+set style line 2 lc rgb '#d62728' lw 1.5 dt 2
+set style line 3 lc rgb '#1f77b4' lw 1
+set multiplot layout 2,3 title "Open-loop behaviour of the REMUS 100 model (fins per maneuver, 1.54 m/s start, 30 m)"
+set grid
+set title 'horizontal path'
+set xlabel 'east y [m]'; set ylabel 'north x [m]'
+set size ratio -1
+set key bottom right box opaque font ',8'
+plot for [i=1:3] f(word(kinds,i)) using 3:2 with lines ls i title word(names,i)
+set size noratio
+set key top right noopaque nobox font ',10'
+set title 'depth'
+set xlabel 't [s]'; set ylabel 'z [m] (down)'
+set yrange [*:*] reverse
+plot for [i=1:3] f(word(kinds,i)) using 1:4 with lines ls i title word(names,i)
+set yrange [*:*] noreverse
+set title 'heading'
+set ylabel 'psi [deg]'
+plot for [i=1:3] f(word(kinds,i)) using 1:($7*r2d) with lines ls i title word(names,i)
+set title 'roll'
+set ylabel 'phi [deg]'
+plot for [i=1:3] f(word(kinds,i)) using 1:($5*r2d) with lines ls i title word(names,i)
+set title 'pitch'
+set ylabel 'theta [deg]'
+plot for [i=1:3] f(word(kinds,i)) using 1:($6*r2d) with lines ls i title word(names,i)
+set title 'rudder'
+set ylabel 'delta_r [deg]'
+plot for [i=1:3] f(word(kinds,i)) using 1:($14*r2d) with lines ls i title word(names,i)
+unset multiplot
