@@ -7,8 +7,6 @@
 #include "openloop.h"
 #include "testutil.h"
 
-#define PI 3.14159265358979323846
-
 /* y' = -y + sin t: exact solution with y(0)=1 */
 static int lin_rhs(double t, const double *y, double *yd, void *u)
 {
@@ -100,9 +98,10 @@ START_TEST(cvode_failure_names_flag_and_time)
 }
 END_TEST
 
-/* 200 s zig-zag with CVODE (tight tolerances) and with RK4 at 1 ms: the same toggles, and
- * trajectories within 1 cm / 0.01 deg. Both integrate the same right-hand side with the same
- * held inputs, so the difference is integration error only. */
+/* 200 s zig-zag with CVODE (rtol 1e-10) and with RK4 at 1 ms: the same toggles, and
+ * trajectories within 10 um / 1 urad / 1 um/s (measured here: 9e-8 m, 2e-9 rad, 2e-10 m/s).
+ * Both integrate the same right-hand side with the same held inputs, so the difference is
+ * integration error only. */
 typedef struct {
     double x[MODEL_NX];
     int toggles;
@@ -170,11 +169,11 @@ START_TEST(cvode_and_rk4_agree_on_a_200s_zigzag)
     /* every toggle is an input jump: CVODE restarts there and nowhere else */
     ck_assert_int_eq(b.nreinit, b.toggles);
     for (int i = 0; i < 3; i++)
-        ck_assert_msg(maxdiff[i] < 0.01, "position %d differs by %g m", i, maxdiff[i]);
+        ck_assert_msg(maxdiff[i] < 1e-5, "position %d differs by %g m", i, maxdiff[i]);
     for (int i = 3; i < 6; i++)
-        ck_assert_msg(maxdiff[i] < 0.01 * PI / 180, "angle %d differs by %g rad", i, maxdiff[i]);
+        ck_assert_msg(maxdiff[i] < 1e-6, "angle %d differs by %g rad", i, maxdiff[i]);
     for (int i = 6; i < 12; i++)
-        ck_assert_msg(maxdiff[i] < 1e-4, "velocity %d differs by %g", i, maxdiff[i]);
+        ck_assert_msg(maxdiff[i] < 1e-6, "velocity %d differs by %g", i, maxdiff[i]);
 }
 END_TEST
 

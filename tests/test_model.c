@@ -164,8 +164,9 @@ static void run_const(const model_params_t *p, double rudder, double elevator, d
 }
 
 /* Accelerating from 0.5 m/s. The CG below the CB couples surge acceleration into pitch
- * (m z_g in M), which would excite the Munk-unstable vertical mode and end the straight
- * flight; with z_g = 0 the vehicle stays level, so only the surge balance is tested. */
+ * (m z_g in M), which excites the Munk-unstable vertical mode (0.43 /s) and ends the
+ * straight flight; even a start exactly at trim departs within 100 s from rounding alone.
+ * With z_g = 0 the vehicle stays level, so only the surge balance is tested. */
 START_TEST(neutral_straight_flight_settles_at_trim_speed)
 {
     model_params_t p;

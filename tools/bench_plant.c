@@ -71,7 +71,10 @@ static int run_once(const model_params_t *v, const plant_settings_t *set, const 
 int main(int argc, char **argv)
 {
     int reps = 5;
+    static cfg_overrides_t ovr;
+    cfg_error_t err;
     static const struct option opts[] = {{"reps", required_argument, NULL, 'r'},
+                                         {"set", required_argument, NULL, 's'},
                                          {"help", no_argument, NULL, 'h'},
                                          {NULL, 0, NULL, 0}};
     int c;
@@ -83,11 +86,17 @@ int main(int argc, char **argv)
                 log_error("--reps: expected 1..1000, got '%s'", optarg);
                 return 2;
             }
+        } else if (c == 's') {
+            if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
+                log_error("%s", err.msg);
+                return 2;
+            }
         } else {
-            printf("Usage: bench-plant [--reps N]\n"
+            printf("Usage: bench-plant [--reps N] [--set DOC.KEY=VALUE ...]\n"
                    "Times a 400 s turning maneuver at 100 Hz with CVODE and RK4 (median of N\n"
                    "runs, default 5) against a bare right-hand-side loop measured in the same "
-                   "run.\n");
+                   "run.\n"
+                   "--set overrides a value of the vehicle, plant or maneuver document.\n");
             return c == 'h' ? 0 : 2;
         }
     }
@@ -95,12 +104,12 @@ int main(int argc, char **argv)
     static model_params_t v;
     static plant_settings_t set;
     static maneuver_t m;
-    cfg_error_t err;
-    if (vehicle_load(paths_config("vehicle/remus100.yaml", vb, sizeof vb), &v, NULL, &err) ||
+    if (vehicle_load(paths_config("vehicle/remus100.yaml", vb, sizeof vb), &v, &ovr, &err) ||
         cfg_load_file(paths_config("plant.yaml", pb, sizeof pb), "plant", &plant_settings_schema,
-                      &set, NULL, &err) ||
+                      &set, &ovr, &err) ||
         cfg_load_file(paths_config("maneuver/turning.yaml", mb, sizeof mb), "maneuver",
-                      &maneuver_schema, &m, NULL, &err)) {
+                      &maneuver_schema, &m, &ovr, &err) ||
+        cfg_overrides_check_used(&ovr, "vehicle, plant, maneuver", &err)) {
         log_error("%s", err.msg);
         return 2;
     }
