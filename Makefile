@@ -29,22 +29,32 @@ CHECK_CFLAGS := $(shell pkg-config --cflags check 2>/dev/null)
 CHECK_LIBS   := $(shell pkg-config --libs check 2>/dev/null || echo -lcheck -lsubunit -lrt -lpthread)
 
 COMMON_SRC := common/log.c common/rng.c common/cfg.c common/paths.c
-PLANT_SRC  := plant/model.c plant/vehicle_cfg.c plant/actuator.c plant/disturbance.c \
-              plant/noise.c plant/integrator.c plant/plant.c
-TOOLLIB_SRC:= tools/openloop.c
+# the vehicle model and every config schema: no CVODE, so the target can link it
+MODEL_SRC  := plant/model.c plant/vehicle_cfg.c plant/plant_cfg.c plant/actuator.c \
+              plant/disturbance.c plant/noise.c
+# the integrated plant: CVODE
+PLANT_SRC  := plant/integrator.c plant/plant.c
+# controllers, their design, the reference generator: no CVODE, no LCM, no clock
+CTRL_SRC   := target/ctrl.c target/ctrl_cfg.c target/ctrl_pid.c target/ctrl_fpdc.c \
+              target/ctrl_smc.c target/design.c target/reference.c
+TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c
 TEST_SRC   := tests/run_tests.c tests/test_cfg.c tests/test_model.c tests/test_integrator.c \
-              tests/test_disturbance.c tests/test_plant.c tests/test_rng.c
+              tests/test_disturbance.c tests/test_plant.c tests/test_rng.c tests/test_smc.c \
+              tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c
 
 obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
 
 LIB_COMMON := $(B)/lib/libauvcommon.a
+LIB_MODEL  := $(B)/lib/libauvmodel.a
 LIB_PLANT  := $(B)/lib/libauvplant.a
+LIB_CTRL   := $(B)/lib/libauvctrl.a
 LIB_TOOLS  := $(B)/lib/libauvtools.a
-BINS       := $(B)/bin/auv-sim $(B)/bin/bench-plant
+LIBS       := $(LIB_TOOLS) $(LIB_CTRL) $(LIB_PLANT) $(LIB_MODEL) $(LIB_COMMON)
+TOOL_BINS  := auv-sim auv-design auv-fis auv-table4
+BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS)) $(B)/bin/bench-plant
 TEST_BIN   := $(B)/tests/run-tests
 
-PLANT_LDLIBS := $(LIB_TOOLS) $(LIB_PLANT) $(LIB_COMMON) $(SUNDIALS_LIBS) $(LAPACK_LIBS) \
-                $(YAML_LIBS) -lm
+PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check
 all: $(BINS) $(TEST_BIN)
@@ -58,21 +68,24 @@ $(B)/obj/tests/%.o: tests/%.c
 	$(CC) $(CFLAGS) $(CHECK_CFLAGS) -c $< -o $@
 
 $(LIB_COMMON): $(call obj,$(COMMON_SRC))
+$(LIB_MODEL): $(call obj,$(MODEL_SRC))
 $(LIB_PLANT): $(call obj,$(PLANT_SRC))
+$(LIB_CTRL): $(call obj,$(CTRL_SRC))
 $(LIB_TOOLS): $(call obj,$(TOOLLIB_SRC))
-$(LIB_COMMON) $(LIB_PLANT) $(LIB_TOOLS):
+$(LIBS):
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-$(B)/bin/auv-sim: $(call obj,tools/auv_sim.c) $(LIB_TOOLS) $(LIB_PLANT) $(LIB_COMMON)
+# tools/auv_foo.c -> build/bin/auv-foo
+$(B)/bin/auv-%: $(B)/obj/tools/auv_%.o $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $< $(PLANT_LDLIBS)
 
-$(B)/bin/bench-plant: $(call obj,tools/bench_plant.c) $(LIB_TOOLS) $(LIB_PLANT) $(LIB_COMMON)
+$(B)/bin/bench-plant: $(call obj,tools/bench_plant.c) $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $< $(PLANT_LDLIBS)
 
-$(TEST_BIN): $(call obj,$(TEST_SRC)) $(LIB_TOOLS) $(LIB_PLANT) $(LIB_COMMON)
+$(TEST_BIN): $(call obj,$(TEST_SRC)) $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $(call obj,$(TEST_SRC)) $(PLANT_LDLIBS) $(CHECK_LIBS)
 
@@ -101,7 +114,7 @@ deps:
 
 install: $(BINS)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/auv-smc
-	install -m 755 $(B)/bin/auv-sim $(DESTDIR)$(PREFIX)/bin/
+	install -m 755 $(addprefix $(B)/bin/,$(TOOL_BINS)) $(DESTDIR)$(PREFIX)/bin/
 	cp -r config $(DESTDIR)$(PREFIX)/share/auv-smc/
 
 FORMAT_FILES := $(wildcard common/*.[ch] plant/*.[ch] target/*.[ch] tools/*.[ch] tests/*.[ch])

@@ -14,24 +14,6 @@
 
 #include "log.h"
 
-static const char *const method_names[] = {"cvode", "rk4", NULL};
-static const char *const lmm_names[] = {"adams", "bdf", NULL};
-static const char *const nls_names[] = {"fixedpoint", "newton", NULL};
-
-static const cfg_field_t integ_fields[] = {
-    CFG_ENUMF(integ_params_t, method, "method", 0, method_names, INTEG_CVODE),
-    CFG_ENUMF(integ_params_t, lmm, "cvode_method", 0, lmm_names, INTEG_ADAMS),
-    CFG_ENUMF(integ_params_t, nls, "nonlinear_solver", 0, nls_names, INTEG_FIXEDPOINT),
-    CFG_DBL(integ_params_t, rtol, "rtol", CFG_POS | CFG_HAS_HI, 0.0, 0.1, 1e-6, ""),
-    CFG_DBL(integ_params_t, atol, "atol", CFG_POS | CFG_HAS_HI, 0.0, 1.0, 1e-8, "SI"),
-    CFG_INTF(integ_params_t, max_steps, "max_steps", CFG_RANGE, 1, 1000000, 5000),
-    CFG_DBL(integ_params_t, max_step, "max_step", CFG_NONNEG, 0.0, 0.0, 0.0, "s"),
-    CFG_INTF(integ_params_t, rk4_substeps, "rk4_substeps", CFG_RANGE, 1, 10000, 1),
-    CFG_DEGF(integ_params_t, reinit_fin, "reinit_fin_deg", CFG_NONNEG, 0.0, 0.0, 1.0, "deg"),
-    CFG_DBL(integ_params_t, reinit_force, "reinit_force", CFG_NONNEG, 0.0, 0.0, 0.5, "N"),
-};
-const cfg_schema_t integ_schema = CFG_SCHEMA("integrator", integ_fields, NULL);
-
 static int cv_rhs(realtype t, N_Vector y, N_Vector ydot, void *user)
 {
     integ_t *self = user;

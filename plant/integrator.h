@@ -33,8 +33,6 @@ typedef struct {
     double reinit_force; /**< ... or when thrust or a disturbance force jumps by more [N] */
 } integ_params_t;
 
-extern const cfg_schema_t integ_schema;
-
 /** Right-hand side: 0 ok, > 0 recoverable (CVODE retries a smaller step), < 0 stop. */
 typedef int (*integ_rhs_fn)(double t, const double *y, double *ydot, void *user);
 

@@ -8,69 +8,6 @@
 
 #include "log.h"
 
-static const cfg_field_t settings_fields[] = {
-    CFG_DBL(plant_settings_t, sample_period, "sample_period", CFG_POS | CFG_HAS_HI, 0.0, 1.0, 0.01,
-            "s"),
-    CFG_SUBF(plant_settings_t, integ, "integrator", 0, integ_schema),
-};
-const cfg_schema_t plant_settings_schema = CFG_SCHEMA("plant", settings_fields, NULL);
-
-static const cfg_field_t unc_fields[] = {
-    CFG_DBL(model_uncertainty_t, mass_scale, "mass_scale", CFG_POS | CFG_HAS_HI, 0.0, 10.0, 1.0,
-            ""),
-    CFG_DBL(model_uncertainty_t, inertia_scale, "inertia_scale", CFG_POS | CFG_HAS_HI, 0.0, 10.0,
-            1.0, ""),
-    CFG_BOOLF(model_uncertainty_t, scale_weight, "scale_weight", 0, 0),
-};
-static const cfg_schema_t unc_schema = CFG_SCHEMA("uncertainty", unc_fields, NULL);
-
-typedef struct {
-    double v[3];
-} vec3_t;
-static const cfg_field_t current_fields[] = {
-    CFG_DBL(vec3_t, v[0], "north", 0, 0.0, 0.0, 0.0, "m/s"),
-    CFG_DBL(vec3_t, v[1], "east", 0, 0.0, 0.0, 0.0, "m/s"),
-    CFG_DBL(vec3_t, v[2], "down", 0, 0.0, 0.0, 0.0, "m/s"),
-};
-
-static int current_validate(const void *obj, cfg_invalid_t *inv)
-{
-    const vec3_t *c = obj;
-    const double s = sqrt(c->v[0] * c->v[0] + c->v[1] * c->v[1] + c->v[2] * c->v[2]);
-    if (s > 5.0) {
-        snprintf(inv->key, sizeof inv->key, "north");
-        snprintf(inv->reason, sizeof inv->reason,
-                 "a current of %g m/s is beyond any this vehicle can fly in (at most 5 m/s)", s);
-        return -1;
-    }
-    return 0;
-}
-static const cfg_schema_t current_schema = CFG_SCHEMA("current", current_fields, current_validate);
-
-static const cfg_field_t env_fields[] = {
-    CFG_SUBF(plant_env_t, unc, "uncertainty", 0, unc_schema),
-    CFG_STRF(plant_env_t, disturbance_file, "disturbance_file", 0),
-    CFG_SUBF(plant_env_t, current_ned, "current", 0, current_schema),
-    CFG_SUBF(plant_env_t, noise, "noise", 0, noise_schema),
-};
-const cfg_schema_t plant_env_schema = CFG_SCHEMA("plant", env_fields, NULL);
-
-int plant_env_load_disturbance(plant_env_t *env, const char *run_file, cfg_overrides_t *ovr,
-                               cfg_error_t *err)
-{
-    cfg_defaults(&dist_schema, &env->dist);
-    if (env->disturbance_file[0] == '\0')
-        return 0;
-    char path[512];
-    const char *slash = run_file ? strrchr(run_file, '/') : NULL;
-    if (env->disturbance_file[0] == '/' || slash == NULL)
-        snprintf(path, sizeof path, "%s", env->disturbance_file);
-    else
-        snprintf(path, sizeof path, "%.*s/%s", (int)(slash - run_file), run_file,
-                 env->disturbance_file);
-    return cfg_load_file(path, "disturbance", &dist_schema, &env->dist, ovr, err);
-}
-
 static int plant_rhs(double t, const double *y, double *ydot, void *user)
 {
     plant_t *s = user;
@@ -201,19 +138,33 @@ void plant_free(plant_t *self)
     integ_free(&self->integ);
 }
 
-void plant_csv_header(FILE *fp)
+/* The plant's columns, shared by every CSV a run writes (auv-sim, auv-table4, auv-plant). */
+#define PLANT_CSV_COLUMNS                                                                          \
+    "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,rudder,elevator,thrust,rudder_cmd,elevator_cmd,"            \
+    "thrust_cmd,d_surge,d_sway,act_flags"
+
+void plant_csv_header_fields(FILE *fp)
 {
-    fputs("t,x,y,z,phi,theta,psi,u,v,w,p,q,r,rudder,elevator,thrust,"
-          "rudder_cmd,elevator_cmd,thrust_cmd,d_surge,d_sway,act_flags\n",
-          fp);
+    fputs(PLANT_CSV_COLUMNS, fp);
 }
 
-void plant_csv_row(FILE *f, const plant_sample_t *s)
+void plant_csv_header(FILE *fp)
+{
+    fputs(PLANT_CSV_COLUMNS "\n", fp);
+}
+
+void plant_csv_fields(FILE *f, const plant_sample_t *s)
 {
     fprintf(f, "%.6f", s->t);
     for (int i = 0; i < MODEL_NX; i++)
         fprintf(f, ",%.12g", s->x[i]);
-    fprintf(f, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%u\n", s->rudder, s->elevator,
+    fprintf(f, ",%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%u", s->rudder, s->elevator,
             s->thrust, s->cmd.rudder, s->cmd.elevator, s->cmd.thrust, s->d_surge, s->d_sway,
             s->act_flags);
+}
+
+void plant_csv_row(FILE *f, const plant_sample_t *s)
+{
+    plant_csv_fields(f, s);
+    fputc('\n', f);
 }

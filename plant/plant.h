@@ -17,31 +17,7 @@
 #include "integrator.h"
 #include "model.h"
 #include "noise.h"
-
-/** How the plant is simulated (config/plant.yaml, document "plant"). */
-typedef struct {
-    double sample_period; /**< control and logging period [s] */
-    integ_params_t integ; /**< integrator and tolerances */
-} plant_settings_t;
-
-/** What a run does to the vehicle (the `plant:` block of a maneuver or scenario). */
-typedef struct {
-    model_uncertainty_t unc;    /**< mass and inertia multipliers of the simulated vehicle */
-    char disturbance_file[256]; /**< YAML file of tau_d terms, relative to the run file; "" none */
-    dist_params_t dist;         /**< loaded from disturbance_file (no YAML key of its own) */
-    double current_ned[3];      /**< constant current, NED [m/s] (YAML: current.north ...) */
-    noise_params_t noise;       /**< sensor noise of the measured state */
-} plant_env_t;
-
-extern const cfg_schema_t plant_settings_schema;
-extern const cfg_schema_t plant_env_schema;
-
-/**
- * Loads env->disturbance_file (resolved against the directory of `run_file`) as document
- * "disturbance". No file: no disturbance. 0, or -1 with err.
- */
-int plant_env_load_disturbance(plant_env_t *env, const char *run_file, cfg_overrides_t *ovr,
-                               cfg_error_t *err);
+#include "plant_cfg.h"
 
 /** One logged sample: what the CSV holds. */
 typedef struct {
@@ -96,5 +72,8 @@ void plant_free(plant_t *self);
 /** CSV of a run: header `t,x,y,z,phi,theta,psi,u,v,w,p,q,r,rudder,elevator,thrust,...`. */
 void plant_csv_header(FILE *fp);
 void plant_csv_row(FILE *fp, const plant_sample_t *s);
+/** The same columns without the line end, for writers that append their own columns. */
+void plant_csv_header_fields(FILE *fp);
+void plant_csv_fields(FILE *fp, const plant_sample_t *s);
 
 #endif

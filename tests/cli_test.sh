@@ -26,8 +26,12 @@ grep -q -- "--open-loop" "$T/out" && ok || bad "--help does not describe --open-
 expect_rc 0 "--version" "$SIM" --version
 grep -q "^auv-sim " "$T/out" && ok || bad "--version prints no version"
 expect_rc 2 "unknown option" "$SIM" --bogus
-expect_rc 2 "missing --open-loop" "$SIM"
-one_line_err "missing --open-loop" "--open-loop KIND is required"
+expect_rc 2 "no mode" "$SIM"
+one_line_err "no mode" "give --controller FILE --scenario FILE, or --open-loop KIND"
+expect_rc 2 "both modes" "$SIM" --open-loop direct --controller config/controller/pid.yaml
+one_line_err "both modes" "exclude each other"
+expect_rc 2 "controller without scenario" "$SIM" --controller config/controller/pid.yaml
+one_line_err "controller without scenario" "needs both --controller and --scenario"
 expect_rc 2 "unknown maneuver" "$SIM" --open-loop spiral
 one_line_err "unknown maneuver" "unknown maneuver 'spiral'"
 
@@ -56,6 +60,48 @@ rows=$(($(wc -l <"$T/d.csv") - 1))
 [ "$rows" -eq 1001 ] && ok || bad "10 s at 100 Hz gave $rows rows, expected 1001"
 expect_rc 0 "rk4 to stdout" "$SIM" --open-loop turning --integrator rk4 --duration 1 -q
 [ "$(wc -l <"$T/out")" -eq 102 ] && ok || bad "rk4 to stdout: $(wc -l <"$T/out") lines"
+
+# closed loop: CSV with references and controller internals, metrics JSON
+expect_rc 0 "closed loop" "$SIM" --controller config/controller/smc.yaml \
+    --scenario config/scenario/test-case-1.yaml --duration 5 --out "$T/c.csv" --metrics "$T/m.json"
+head -1 "$T/c.csv" | grep -q '^t,x,y,z,.*,psi_d,z_d,theta_d,theta_cmd,ctrl_flags,sigma_heading,sigma_depth' &&
+    ok || bad "closed-loop CSV header: $(head -1 "$T/c.csv")"
+[ "$(($(wc -l <"$T/c.csv") - 1))" -eq 501 ] && ok || bad "closed loop 5 s: $(wc -l <"$T/c.csv") lines"
+for k in '"heading"' '"depth"' '"rudder"' '"elevator"' '"J_horizontal"' '"J_vertical"' \
+    '"overshoot_pct_steps"' '"tv_per_s"' '"sign_changes_per_s"' '"settling_time_s"'; do
+    grep -q "$k" "$T/m.json" && ok || bad "metrics JSON lacks $k"
+done
+expect_rc 2 "--metrics open loop" "$SIM" --open-loop direct --metrics "$T/x.json"
+printf 'type: smc\nname: x\nsmc:\n  heading: {poles: [-1], eta: 1, phi: 1}\n  depth: {poles: [-1, -2, -3], eta: 1, phi: 1}\n' >"$T/badc.yaml"
+expect_rc 2 "bad controller" "$SIM" --controller "$T/badc.yaml" --scenario config/scenario/test-case-1.yaml
+one_line_err "bad controller" "$T/badc.yaml:4:20: controller.smc.heading.poles: 1 poles given, 2 needed"
+expect_rc 2 "bad scenario override" "$SIM" --controller config/controller/pid.yaml \
+    --scenario config/scenario/test-case-1.yaml --set scenario.heading.1.start=-3
+one_line_err "bad scenario override" "scenario.heading.1.start: -3 s is out of range"
+
+# the other tools
+for t in auv-design auv-fis auv-table4; do
+    expect_rc 0 "$t --help" "$BIN/$t" --help
+    expect_rc 0 "$t --version" "$BIN/$t" --version
+    expect_rc 2 "$t bad option" "$BIN/$t" --bogus
+done
+expect_rc 0 "auv-design smc" "$BIN/auv-design" --controller config/controller/smc.yaml
+grep -q "closed_loop_eigenvalues: \[0, " "$T/out" && ok || bad "auv-design prints no eigenvalues"
+expect_rc 0 "auv-design pid" "$BIN/auv-design" --controller config/controller/pid.yaml
+grep -q "^heading: {kp: " "$T/out" && ok || bad "auv-design pid prints no gains"
+expect_rc 2 "auv-design no controller" "$BIN/auv-design"
+expect_rc 0 "auv-fis" "$BIN/auv-fis" --controller config/controller/fpdc.yaml --fis pitch --grid 7
+[ "$(wc -l <"$T/out")" -eq 50 ] && head -1 "$T/out" | grep -q '^e,de,out$' && ok || bad "auv-fis grid output"
+expect_rc 2 "auv-fis bad fis" "$BIN/auv-fis" --controller config/controller/fpdc.yaml --fis yaw
+one_line_err "auv-fis bad fis" "unknown FIS 'yaw'"
+expect_rc 2 "auv-fis not fpdc" "$BIN/auv-fis" --controller config/controller/pid.yaml --fis heading
+expect_rc 2 "auv-fis bad grid" "$BIN/auv-fis" --controller config/controller/fpdc.yaml --fis depth --grid 1
+expect_rc 0 "auv-table4 short" "$BIN/auv-table4" --duration 20 --out "$T/t4"
+[ "$(ls "$T/t4"/*.csv | wc -l)" -eq 8 ] && [ "$(ls "$T/t4"/*.json | wc -l)" -eq 8 ] && ok ||
+    bad "auv-table4 did not write 8 runs"
+grep -q "^| Chattering phenomenon | Eliminated: TV" "$T/t4/table4.md" && ok || bad "table4.md layout"
+expect_rc 2 "auv-table4 unknown controller" "$BIN/auv-table4" --controllers pid,lqr --out "$T/t5"
+one_line_err "auv-table4 unknown controller" "lqr.yaml:0:0: controller: cannot open"
 
 # SIGTERM: exit 130, every row written is whole, the last one is the last sample reached
 "$SIM" --open-loop zigzag --integrator rk4 --duration 86400 --out "$T/long.csv" 2>"$T/err" &

@@ -12,6 +12,11 @@ int main(void)
     srunner_add_suite(sr, integrator_suite());
     srunner_add_suite(sr, disturbance_suite());
     srunner_add_suite(sr, plant_suite());
+    srunner_add_suite(sr, smc_suite());
+    srunner_add_suite(sr, fpdc_suite());
+    srunner_add_suite(sr, pid_suite());
+    srunner_add_suite(sr, reference_suite());
+    srunner_add_suite(sr, closedloop_suite());
     srunner_run_all(sr, CK_NORMAL);
     const int failed = srunner_ntests_failed(sr);
     srunner_free(sr);

@@ -14,5 +14,10 @@ Suite *model_suite(void);
 Suite *integrator_suite(void);
 Suite *disturbance_suite(void);
 Suite *plant_suite(void);
+Suite *smc_suite(void);
+Suite *fpdc_suite(void);
+Suite *pid_suite(void);
+Suite *reference_suite(void);
+Suite *closedloop_suite(void);
 
 #endif

@@ -8,16 +8,9 @@
 #include "actuator.h"
 #include "cfg.h"
 #include "model.h"
-#include "plant.h"
+#include "plant_cfg.h"
 
 typedef enum { OL_DIRECT = 0, OL_ZIGZAG = 1, OL_TURNING = 2 } openloop_kind_t;
-
-/** Initial state of a run. */
-typedef struct {
-    double x, y, z;         /**< NED position [m] */
-    double phi, theta, psi; /**< attitude [rad] (YAML: *_deg) */
-    double u;               /**< surge speed [m/s]; NaN (key absent) = the trim speed */
-} run_initial_t;
 
 /** A maneuver file (config/maneuver/\*.yaml, document "maneuver"). */
 typedef struct {
@@ -31,12 +24,7 @@ typedef struct {
     plant_env_t plant; /**< uncertainty, disturbance, current, noise */
 } maneuver_t;
 
-extern const cfg_schema_t run_initial_schema;
 extern const cfg_schema_t maneuver_schema;
-
-/** Fills x0 from the initial block; u NaN becomes the trim speed of `vehicle`. */
-void run_initial_state(const run_initial_t *ini, const model_params_t *vehicle,
-                       double x0[MODEL_NX]);
 
 typedef struct {
     maneuver_t m;

@@ -16,12 +16,10 @@ set style line 2 lc rgb '#d62728' lw 1.5 dt 2
 set style line 3 lc rgb '#1f77b4' lw 1
 set multiplot layout 2,3 title "Open-loop behaviour of the REMUS 100 model (fins per maneuver, 1.54 m/s start, 30 m)"
 set grid
-set title 'horizontal path'
+set title 'horizontal path (axes not to scale)'
 set xlabel 'east y [m]'; set ylabel 'north x [m]'
-set size ratio -1
 set key bottom right box opaque font ',8'
 plot for [i=1:3] f(word(kinds,i)) using 3:2 with lines ls i title word(names,i)
-set size noratio
 set key top right noopaque nobox font ',10'
 set title 'depth'
 set xlabel 't [s]'; set ylabel 'z [m] (down)'

@@ -1,0 +1,26 @@
+# Conventional SMC (seed 2.5): heading on x = [v r psi], depth on x = [w q z theta].
+# Design model: the vehicle linearised at the trim speed. Surface: pole placement with one
+# pole at zero (Eq. 20); the others by the minimum-effort rule, keeping each plane's stable
+# open-loop pole and moving the unstable ones into the left half-plane (auv-design prints
+# the open-loop model): heading keeps -2.3 /s and mirrors the unstable +0.99 /s to -1.0 /s;
+# depth keeps -2.2 /s and moves the unstable pair 0.44 +- 0.16j /s to real poles at -0.8 and
+# -1.0 /s. S is the left eigenvector of A - BK for the zero eigenvalue (Eq. 21), scaled so
+# that sigma reads as a heading error in rad and a depth error in m.
+# Nonlinear part, set by hand as a designer would without the GA: a conservative switching
+# gain (0.5 per s, well above the rate at which the 7 N buoyancy and the propeller torque
+# move sigma) and a thin boundary layer (0.3 deg, 2 cm) so the law stays close to the ideal
+# sign function.
+type: smc
+name: conventional SMC
+smc:
+  design_model: linearized
+  heading:
+    poles: [-2.3, -1.0]       # 1/s, besides the pole at zero
+    eta: 0.5                  # rad/s, switching gain
+    phi: 0.005                # rad (0.29 deg), boundary layer
+    switching: sat
+  depth:
+    poles: [-2.2, -0.8, -1.0] # 1/s, besides the pole at zero
+    eta: 0.5                  # m/s
+    phi: 0.02                 # m
+    switching: sat

@@ -1,0 +1,165 @@
+/* SMC: the designed surface, the switching law, and sliding in closed loop. */
+#include <math.h>
+#include <string.h>
+
+#include "closedloop.h"
+#include "ctrl_smc.h"
+#include "testutil.h"
+
+static void check_design(const smc_plane_t *pl, const double *want, int n)
+{
+    /* S'(A - BK) = 0 (Eq. 20) */
+    for (int j = 0; j < n; j++) {
+        double s = 0.0;
+        for (int i = 0; i < n; i++)
+            s += pl->S[i] * (pl->A[n * i + j] - pl->B[i] * pl->K[j]);
+        ck_assert_double_eq_tol(s, 0.0, 1e-9);
+    }
+    /* eig(A - BK) are the requested poles (zero plus the configured ones) */
+    for (int k = 0; k < n; k++) {
+        int found = 0;
+        for (int i = 0; i < n; i++)
+            found |= fabs(pl->eig_re[i] - want[k]) < 1e-6 && fabs(pl->eig_im[i]) < 1e-6;
+        ck_assert_msg(found, "pole %g not placed", want[k]);
+    }
+    ck_assert_double_eq(pl->S[2], 1.0); /* psi / z coefficient normalised */
+}
+
+START_TEST(surface_is_left_null_vector_with_requested_poles)
+{
+    model_params_t v;
+    ctrl_config_t c;
+    tu_vehicle(&v);
+    tu_controller("smc", &c);
+    smc_plane_t h, d;
+    ck_assert_int_eq(smc_design_plane(&h, PLANE_HEADING, &c.smc, &c.smc.heading, &v), 0);
+    ck_assert_int_eq(smc_design_plane(&d, PLANE_DEPTH, &c.smc, &c.smc.depth, &v), 0);
+    const double wh[3] = {0.0, c.smc.heading.poles[0], c.smc.heading.poles[1]};
+    const double wd[4] = {0.0, c.smc.depth.poles[0], c.smc.depth.poles[1], c.smc.depth.poles[2]};
+    check_design(&h, wh, 3);
+    check_design(&d, wd, 4);
+}
+END_TEST
+
+/* The seed's appendix design model (a11..b21, Eq. 9) as an explicit heading model. */
+START_TEST(explicit_seed_design_model_gives_a_valid_surface)
+{
+    model_params_t v;
+    ctrl_config_t c;
+    tu_vehicle(&v);
+    tu_controller("smc", &c);
+    c.smc.design_model = SMC_MODEL_EXPLICIT;
+    const double A[9] = {-0.3405, -0.4950, 0, -1.9650, -0.2095, 0, 0, 1, 0};
+    const double B[3] = {0.3591, -1.3255, 0};
+    memcpy(c.smc.heading.A, A, sizeof A);
+    memcpy(c.smc.heading.B, B, sizeof B);
+    c.smc.heading.nA = 9;
+    c.smc.heading.nB = 3;
+    smc_plane_t h;
+    ck_assert_int_eq(smc_design_plane(&h, PLANE_HEADING, &c.smc, &c.smc.heading, &v), 0);
+    const double wh[3] = {0.0, c.smc.heading.poles[0], c.smc.heading.poles[1]};
+    check_design(&h, wh, 3);
+    ck_assert_double_eq(h.A[1], -0.4950);
+}
+END_TEST
+
+START_TEST(zero_tracking_error_gives_zero_switching)
+{
+    model_params_t v;
+    ctrl_config_t c;
+    speed_params_t sp;
+    tu_vehicle(&v);
+    tu_controller("smc", &c);
+    tu_speed(&sp);
+    static ctrl_t ctl;
+    ck_assert_int_eq(ctrl_init(&ctl, &c, &sp, &v), 0);
+    ctrl_ref_t r = {0};
+    r.psi_d = 0.3;
+    r.r_d = 0.01;
+    r.z_d = 30.0;
+    r.theta_d = -0.05;
+    r.thetadot_d = 0.0;
+    r.u_d = 1.54;
+    r.theta_max = 0.349;
+    double x[MODEL_NX] = {0};
+    x[MX_PSI] = 0.3;
+    x[MX_R] = 0.01;
+    x[MX_Z] = 30.0;
+    x[MX_THETA] = -0.05;
+    x[MX_U] = 1.54;
+    ctrl_out_t o;
+    ctrl_step(&ctl, &r, x, 0.01, &o);
+    ck_assert_double_eq(o.internal[0], 0.0); /* sigma_heading */
+    ck_assert_double_eq(o.internal[1], 0.0); /* sigma_depth */
+    ck_assert_double_eq(o.internal[2], 0.0); /* switching part, heading */
+    ck_assert_double_eq(o.internal[3], 0.0); /* switching part, depth */
+    x[MX_PSI] = 0.31; /* a heading error: the switching part acts, against it */
+    ctrl_step(&ctl, &r, x, 0.01, &o);
+    ck_assert_double_gt(fabs(o.internal[2]), 0.0);
+    ck_assert_double_eq_tol(o.internal[0], 0.01, 1e-12);
+}
+END_TEST
+
+START_TEST(sat_is_continuous_across_the_boundary_layer)
+{
+    const double eps = 1e-9;
+    for (int s = -1; s <= 1; s += 2) {
+        const double a = smc_switch(SMC_SAT, s * (1.0 - eps)),
+                     b = smc_switch(SMC_SAT, s * (1.0 + eps));
+        ck_assert_double_le(fabs(a - b), 2.0 * eps);
+        ck_assert_double_eq(b, (double)s);
+    }
+    ck_assert_double_eq(smc_switch(SMC_SAT, 0.25), 0.25); /* linear inside, Eq. 14 */
+    ck_assert_double_eq(smc_switch(SMC_SAT, 7.0), 1.0);
+    ck_assert_double_eq(smc_switch(SMC_SIGN, 1e-12), 1.0);
+    ck_assert_double_eq(smc_switch(SMC_SIGN, -1e-12), -1.0);
+    ck_assert_double_eq_tol(smc_switch(SMC_TANH, 0.5), tanh(0.5), 1e-15);
+}
+END_TEST
+
+/* Test case 1 without sensor noise: after each heading step's reaching phase (once the
+ * reference has stopped moving), sigma enters the boundary layer and stays there until the
+ * next step. */
+START_TEST(sigma_returns_to_and_stays_in_the_boundary_layer)
+{
+    static scenario_t s;
+    ctrl_config_t c;
+    cl_trace_t tr;
+    tu_controller("smc", &c);
+    tu_run("smc", "test-case-1", 1, &tr, &s);
+    const double phi = c.smc.heading.phi;
+    const double starts[3] = {0.0, 40.0, 100.0}, ends[3] = {40.0, 100.0, 160.0};
+    for (int k = 0; k < 3; k++) {
+        double entered = NAN, worst = 0.0;
+        for (size_t i = 0; i < tr.n; i++) {
+            const cl_sample_t *c2 = &tr.s[i];
+            if (c2->t < starts[k] || c2->t >= ends[k])
+                continue;
+            const int settled_ref = i > 0 && c2->psi_d == tr.s[i - 1].psi_d;
+            if (isnan(entered) && settled_ref && fabs(c2->sigma_heading) <= phi)
+                entered = c2->t;
+            if (!isnan(entered) && fabs(c2->sigma_heading) > worst)
+                worst = fabs(c2->sigma_heading);
+        }
+        ck_assert_msg(!isnan(entered), "step %d: sigma never entered the boundary layer", k);
+        ck_assert_msg(entered - starts[k] < 35.0, "step %d: reaching took %g s", k,
+                      entered - starts[k]);
+        ck_assert_msg(worst <= phi, "step %d: sigma left the layer (%g > %g)", k, worst, phi);
+    }
+    closedloop_free(&tr);
+}
+END_TEST
+
+Suite *smc_suite(void)
+{
+    Suite *s = suite_create("smc");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, surface_is_left_null_vector_with_requested_poles);
+    tcase_add_test(tc, explicit_seed_design_model_gives_a_valid_surface);
+    tcase_add_test(tc, zero_tracking_error_gives_zero_switching);
+    tcase_add_test(tc, sat_is_continuous_across_the_boundary_layer);
+    tcase_add_test(tc, sigma_returns_to_and_stays_in_the_boundary_layer);
+    suite_add_tcase(s, tc);
+    return s;
+}
