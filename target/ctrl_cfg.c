@@ -180,30 +180,15 @@ static const cfg_schema_t fpdc_schema = CFG_SCHEMA("fpdc", fpdc_fields, NULL);
 static const char *const switching_names[] = {"sat", "sign", "tanh", NULL};
 static const char *const model_names[] = {"linearized", "explicit", NULL};
 
-#define SMC_PLANE_FIELDS(S)                                                                        \
-    {.key = "poles",                                                                               \
-     .type = CFG_T_DARRAY,                                                                         \
-     .off = offsetof(S, poles),                                                                    \
-     .count_off = offsetof(S, n_poles),                                                            \
-     .max_elems = 4,                                                                               \
-     .unit = "1/s"},                                                                               \
-        CFG_DBL(S, eta, "eta", REQ | CFG_NONNEG | CFG_HAS_HI, 0.0, 1000.0, 0.0, ""),               \
-        CFG_DBL(S, phi, "phi", REQ | CFG_POS | CFG_HAS_HI, 0.0, 1000.0, 0.0, ""),                  \
-        CFG_ENUMF(S, switching, "switching", 0, switching_names, SMC_SAT),                         \
-        {.key = "A",                                                                               \
-         .type = CFG_T_DARRAY,                                                                     \
-         .off = offsetof(S, A),                                                                    \
-         .count_off = offsetof(S, nA),                                                             \
-         .max_elems = 16,                                                                          \
-         .unit = ""},                                                                              \
-    {                                                                                              \
-        .key = "B", .type = CFG_T_DARRAY, .off = offsetof(S, B), .count_off = offsetof(S, nB),     \
-        .max_elems = 4, .unit = ""                                                                 \
-    }
-
 static int plane_validate(const void *obj, cfg_invalid_t *inv)
 {
     const smc_plane_params_t *p = obj;
+    for (size_t i = 0; i < p->n_lqr_q; i++)
+        if (!(p->lqr_q[i] >= 0.0)) {
+            snprintf(inv->key, sizeof inv->key, "lqr_q.%zu", i);
+            snprintf(inv->reason, sizeof inv->reason, "LQR weights must be >= 0 (Q >= 0)");
+            return -1;
+        }
     for (size_t i = 0; i < p->n_poles; i++)
         if (!(p->poles[i] < 0.0)) {
             snprintf(inv->key, sizeof inv->key, "poles.%zu", i);
@@ -215,7 +200,23 @@ static int plane_validate(const void *obj, cfg_invalid_t *inv)
     return 0;
 }
 
-static const cfg_field_t plane_fields[] = {SMC_PLANE_FIELDS(smc_plane_params_t)};
+#define DARR(S, m, cnt, k, u)                                                                      \
+    {                                                                                              \
+        .key = (k), .type = CFG_T_DARRAY, .off = offsetof(S, m), .count_off = offsetof(S, cnt),    \
+        .max_elems = sizeof(((S *)0)->m) / sizeof(double), .unit = (u)                             \
+    }
+
+static const cfg_field_t plane_fields[] = {
+    DARR(smc_plane_params_t, poles, n_poles, "poles", "1/s"),
+    DARR(smc_plane_params_t, lqr_q, n_lqr_q, "lqr_q", ""),
+    CFG_DBL(smc_plane_params_t, lqr_r, "lqr_r", CFG_POS | CFG_HAS_HI, 0.0, 1e9, 1.0, ""),
+    CFG_DBL(smc_plane_params_t, eta, "eta", CFG_REQ | CFG_NONNEG | CFG_HAS_HI, 0.0, 1000.0, 0.0,
+            ""),
+    CFG_DBL(smc_plane_params_t, phi, "phi", CFG_REQ | CFG_POS | CFG_HAS_HI, 0.0, 1000.0, 0.0, ""),
+    CFG_ENUMF(smc_plane_params_t, switching, "switching", 0, switching_names, SMC_SAT),
+    DARR(smc_plane_params_t, A, nA, "A", ""),
+    DARR(smc_plane_params_t, B, nB, "B", ""),
+};
 static const cfg_schema_t plane_schema = CFG_SCHEMA("smc plane", plane_fields, plane_validate);
 
 static const cfg_field_t prov_fields[] = {
@@ -238,7 +239,21 @@ static int smc_validate(const void *obj, cfg_invalid_t *inv)
     for (int k = 0; k < 2; k++) {
         const smc_plane_params_t *pl = planes[k].pl;
         const size_t n = planes[k].n;
-        if (pl->n_poles != n - 1) {
+        if (pl->n_lqr_q > 0 && pl->n_poles > 0) {
+            snprintf(inv->key, sizeof inv->key, "%s.lqr_q", planes[k].name);
+            snprintf(inv->reason, sizeof inv->reason,
+                     "give either poles (pole placement) or lqr_q (LQR), not both");
+            return -1;
+        }
+        if (pl->n_lqr_q > 0 && pl->n_lqr_q != n - 1) {
+            snprintf(inv->key, sizeof inv->key, "%s.lqr_q", planes[k].name);
+            snprintf(inv->reason, sizeof inv->reason,
+                     "%zu weights given, %zu needed: one per state of the %s plane except %s "
+                     "(left unweighted, it keeps the pole at zero)",
+                     pl->n_lqr_q, n - 1, planes[k].name, k ? "z" : "psi");
+            return -1;
+        }
+        if (pl->n_lqr_q == 0 && pl->n_poles != n - 1) {
             snprintf(inv->key, sizeof inv->key, "%s.poles", planes[k].name);
             snprintf(inv->reason, sizeof inv->reason,
                      "%zu poles given, %zu needed (the %s plane has %zu states; one pole is "

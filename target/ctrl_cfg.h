@@ -66,8 +66,11 @@ typedef enum { SMC_MODEL_LINEARIZED = 0, SMC_MODEL_EXPLICIT = 1 } smc_model_t;
 
 /** One plane of the SMC (seed Eqs. 5-25). */
 typedef struct {
-    double poles[4]; /**< closed-loop poles besides the one at zero [1/s] */
+    double poles[4]; /**< closed-loop poles besides the one at zero [1/s] (pole placement) */
     size_t n_poles;
+    double lqr_q[3]; /**< LQR state weights of the states besides psi/z (instead of poles) */
+    size_t n_lqr_q;
+    double lqr_r;  /**< LQR input weight [1/rad^2] */
     double eta;    /**< switching gain eta_S-G [unit of sigma per s] */
     double phi;    /**< boundary layer thickness phi_B-L-T [unit of sigma] */
     int switching; /**< smc_switching_t */

@@ -43,12 +43,37 @@ int smc_design_plane(smc_plane_t *pl, plane_t plane, const smc_params_t *p,
             return -EINVAL;
         }
     }
-    double poles[DESIGN_MAXN] = {0.0}; /* one pole at zero, Eq. 20 */
-    for (int i = 0; i < n - 1; i++)
-        poles[i + 1] = pp->poles[i];
-    if (design_place(pl->A, pl->B, n, poles, pl->K) != 0) {
-        log_error("smc: %s plane: the design model is not controllable from its fin", name);
-        return -EINVAL;
+    if (pp->n_lqr_q > 0) {
+        /* LQR (Eqs. 17-19) on the plane without psi / z: those states have zero columns in A
+         * and stay unweighted and unfed, which keeps the pole at zero that Eq. 20 needs */
+        double Ar[DESIGN_MAXN * DESIGN_MAXN], Br[DESIGN_MAXN], Kr[DESIGN_MAXN];
+        const int m = n - 1;
+        for (int i = 0, ii = 0; i < n; i++) {
+            if (i == 2)
+                continue;
+            for (int j = 0, jj = 0; j < n; j++) {
+                if (j == 2)
+                    continue;
+                Ar[m * ii + jj++] = pl->A[n * i + j];
+            }
+            Br[ii++] = pl->B[i];
+        }
+        if (design_lqr(Ar, Br, m, pp->lqr_q, pp->lqr_r, Kr) != 0) {
+            log_error("smc: %s plane: the Riccati equation has no stabilising solution for "
+                      "these LQR weights",
+                      name);
+            return -EINVAL;
+        }
+        for (int j = 0, jj = 0; j < n; j++)
+            pl->K[j] = j == 2 ? 0.0 : Kr[jj++];
+    } else {
+        double poles[DESIGN_MAXN] = {0.0}; /* one pole at zero, Eq. 20 */
+        for (int i = 0; i < n - 1; i++)
+            poles[i + 1] = pp->poles[i];
+        if (design_place(pl->A, pl->B, n, poles, pl->K) != 0) {
+            log_error("smc: %s plane: the design model is not controllable from its fin", name);
+            return -EINVAL;
+        }
     }
     double Acl[DESIGN_MAXN * DESIGN_MAXN], lambda;
     for (int i = 0; i < n; i++)

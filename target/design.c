@@ -111,6 +111,49 @@ int design_place(const double *A, const double *B, int n, const double *poles, d
     return 0;
 }
 
+static lapack_logical stable_first(const double *re, const double *im)
+{
+    (void)im;
+    return *re < 0.0;
+}
+
+int design_lqr(const double *A, const double *B, int n, const double *q, double r, double *K)
+{
+    const int N = 2 * n;
+    double H[4 * DESIGN_MAXN * DESIGN_MAXN], U[4 * DESIGN_MAXN * DESIGN_MAXN];
+    double wr[2 * DESIGN_MAXN], wi[2 * DESIGN_MAXN];
+    /* Hamiltonian [[A, -B R^-1 B'], [-Q, -A']] */
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            H[N * i + j] = A[n * i + j];
+            H[N * i + n + j] = -B[i] * B[j] / r;
+            H[N * (n + i) + j] = i == j ? -q[i] : 0.0;
+            H[N * (n + i) + n + j] = -A[n * j + i];
+        }
+    lapack_int sdim = 0;
+    if (LAPACKE_dgees(LAPACK_ROW_MAJOR, 'V', 'S', stable_first, N, H, N, &sdim, wr, wi, U, N) !=
+            0 ||
+        sdim != n)
+        return -1;
+    /* P = U21 U11^-1, i.e. U11' P' = U21' (P is symmetric) */
+    double U11t[DESIGN_MAXN * DESIGN_MAXN], U21t[DESIGN_MAXN * DESIGN_MAXN];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            U11t[n * j + i] = U[N * i + j];
+            U21t[n * j + i] = U[N * (n + i) + j];
+        }
+    lapack_int ipiv[DESIGN_MAXN];
+    if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, n, n, U11t, n, ipiv, U21t, n) != 0)
+        return -1;
+    /* U21t now holds P' = P */
+    for (int j = 0; j < n; j++) {
+        K[j] = 0.0;
+        for (int i = 0; i < n; i++)
+            K[j] += B[i] * U21t[n * i + j] / r;
+    }
+    return 0;
+}
+
 int design_eig(const double *A, int n, double *wr, double *wi)
 {
     double a[DESIGN_MAXN * DESIGN_MAXN];

@@ -34,6 +34,14 @@ int design_linearize_plane(const model_params_t *vehicle, double U, plane_t plan
  */
 int design_place(const double *A, const double *B, int n, const double *poles, double *K);
 
+/**
+ * LQR: K = R^-1 B' P with P the stabilising solution of the algebraic Riccati equation
+ * P A + A' P - P B R^-1 B' P + Q = 0 (seed Eqs. 17-19), Q = diag(q), R = r (single input).
+ * Solved through the ordered real Schur form of the Hamiltonian (LAPACKE_dgees).
+ * @return 0, or -1 when no stabilising solution exists.
+ */
+int design_lqr(const double *A, const double *B, int n, const double *q, double r, double *K);
+
 /** Eigenvalues of an n x n matrix (LAPACKE_dgeev). 0, or -1. */
 int design_eig(const double *A, int n, double *wr, double *wi);
 

@@ -4,6 +4,7 @@
 
 #include "closedloop.h"
 #include "ctrl_smc.h"
+#include "design.h"
 #include "testutil.h"
 
 static void check_design(const smc_plane_t *pl, const double *want, int n)
@@ -60,6 +61,65 @@ START_TEST(explicit_seed_design_model_gives_a_valid_surface)
     const double wh[3] = {0.0, c.smc.heading.poles[0], c.smc.heading.poles[1]};
     check_design(&h, wh, 3);
     ck_assert_double_eq(h.A[1], -0.4950);
+}
+END_TEST
+
+START_TEST(lqr_matches_textbook_solutions)
+{
+    /* scalar: K = (a + sqrt(a^2 + q b^2 / r)) / b */
+    const double a = 1.0, b = 2.0, q = 3.0, r = 0.5;
+    double K[4];
+    ck_assert_int_eq(design_lqr(&a, &b, 1, &q, r, K), 0);
+    ck_assert_double_eq_tol(K[0], (a + sqrt(a * a + q * b * b / r)) / b, 1e-10);
+    /* double integrator, Q = I, R = 1: K = [1, sqrt(3)] */
+    const double A2[4] = {0, 1, 0, 0}, B2[2] = {0, 1}, q2[2] = {1, 1};
+    ck_assert_int_eq(design_lqr(A2, B2, 2, q2, 1.0, K), 0);
+    ck_assert_double_eq_tol(K[0], 1.0, 1e-10);
+    ck_assert_double_eq_tol(K[1], sqrt(3.0), 1e-10);
+}
+END_TEST
+
+START_TEST(lqr_surface_keeps_the_zero_pole)
+{
+    model_params_t v;
+    tu_vehicle(&v);
+    static ctrl_config_t c;
+    cfg_error_t err;
+    const char *y = "type: smc\nname: lqr\nsmc:\n"
+                    "  heading: {lqr_q: [1, 10], lqr_r: 20, eta: 0.1, phi: 0.1}\n"
+                    "  depth: {lqr_q: [1, 10, 10], lqr_r: 20, eta: 0.1, phi: 0.2}\n";
+    ck_assert_msg(
+        cfg_load_string("lqr.yaml", y, strlen(y), "controller", &ctrl_schema, &c, NULL, &err) == 0,
+        "%s", err.msg);
+    for (int k = 0; k < 2; k++) {
+        smc_plane_t pl;
+        ck_assert_int_eq(
+            smc_design_plane(&pl, (plane_t)k, &c.smc, k ? &c.smc.depth : &c.smc.heading, &v), 0);
+        int zero = 0;
+        for (int i = 0; i < pl.n; i++) {
+            const int z = fabs(pl.eig_re[i]) < 1e-9 && fabs(pl.eig_im[i]) < 1e-9;
+            zero += z;
+            if (!z)
+                ck_assert_double_lt(pl.eig_re[i], 0.0);
+        }
+        ck_assert_int_eq(zero, 1);
+        for (int j = 0; j < pl.n; j++) { /* S'(A - BK) = 0 */
+            double sum = 0.0;
+            for (int i = 0; i < pl.n; i++)
+                sum += pl.S[i] * (pl.A[pl.n * i + j] - pl.B[i] * pl.K[j]);
+            ck_assert_double_eq_tol(sum, 0.0, 1e-9);
+        }
+        ck_assert_double_eq(pl.K[2], 0.0);
+    }
+    /* poles and lqr_q together are refused, with the location */
+    const char *both = "type: smc\nname: x\nsmc:\n"
+                       "  heading: {poles: [-1, -2], lqr_q: [1, 1], eta: 0.1, phi: 0.1}\n"
+                       "  depth: {poles: [-1, -2, -3], eta: 0.1, phi: 0.2}\n";
+    ck_assert(cfg_load_string("b.yaml", both, strlen(both), "controller", &ctrl_schema, &c, NULL,
+                              &err) != 0);
+    ck_assert_msg(strstr(err.msg, "b.yaml:4:37: controller.smc.heading.lqr_q: give either") ==
+                      err.msg,
+                  "%s", err.msg);
 }
 END_TEST
 
@@ -157,6 +217,8 @@ Suite *smc_suite(void)
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, surface_is_left_null_vector_with_requested_poles);
     tcase_add_test(tc, explicit_seed_design_model_gives_a_valid_surface);
+    tcase_add_test(tc, lqr_matches_textbook_solutions);
+    tcase_add_test(tc, lqr_surface_keeps_the_zero_pole);
     tcase_add_test(tc, zero_tracking_error_gives_zero_switching);
     tcase_add_test(tc, sat_is_continuous_across_the_boundary_layer);
     tcase_add_test(tc, sigma_returns_to_and_stays_in_the_boundary_layer);

@@ -5,7 +5,8 @@
 # the open-loop model): heading keeps -2.3 /s and mirrors the unstable +0.99 /s to -1.0 /s;
 # depth keeps -2.2 /s and moves the unstable pair 0.44 +- 0.16j /s to real poles at -0.8 and
 # -1.0 /s. S is the left eigenvector of A - BK for the zero eigenvalue (Eq. 21), scaled so
-# that sigma reads as a heading error in rad and a depth error in m.
+# that sigma reads as a heading error in rad and a depth error in m. (Instead of poles, a
+# plane may give LQR weights: lqr_q, one per state except psi or z, and lqr_r.)
 # Nonlinear part, set by hand as a designer would without the GA: a conservative switching
 # gain (0.5 per s, well above the rate at which the 7 N buoyancy and the propeller torque
 # move sigma) and a thin boundary layer (0.3 deg, 2 cm) so the law stays close to the ideal
