@@ -13,7 +13,7 @@ VERSION := $(shell git describe --always --dirty 2>/dev/null || echo 0.1.0)
 
 STD     := -std=c99 -D_POSIX_C_SOURCE=200809L
 WARN    := -Wall -Wextra -Wpedantic -Wformat=2
-INC     := -Icommon -Iplant -Itarget -Itools
+INC     := -Icommon -Iplant -Itarget -Itools -I$(B)/lcmgen
 DEFS    := -DAUV_VERSION='"$(VERSION)"' -DAUV_DATADIR='"$(PREFIX)/share/auv-smc"'
 ifeq ($(SAN),1)
 OPT     := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -25,10 +25,12 @@ LDFLAGS += $(LDSAN)
 YAML_LIBS    := -lyaml
 SUNDIALS_LIBS:= -lsundials_cvode -lsundials_nvecserial
 LAPACK_LIBS  := -llapacke
+LCM_LIBS     := $(shell pkg-config --libs lcm 2>/dev/null || echo -llcm)
+LCM_JAR      := /usr/share/java/lcm.jar
 CHECK_CFLAGS := $(shell pkg-config --cflags check 2>/dev/null)
 CHECK_LIBS   := $(shell pkg-config --libs check 2>/dev/null || echo -lcheck -lsubunit -lrt -lpthread)
 
-COMMON_SRC := common/log.c common/rng.c common/cfg.c common/paths.c
+COMMON_SRC := common/log.c common/rng.c common/cfg.c common/paths.c common/timeutil.c
 # the vehicle model and every config schema: no CVODE, so the target can link it
 MODEL_SRC  := plant/model.c plant/vehicle_cfg.c plant/plant_cfg.c plant/actuator.c \
               plant/disturbance.c plant/noise.c
@@ -38,9 +40,21 @@ PLANT_SRC  := plant/integrator.c plant/plant.c
 CTRL_SRC   := target/ctrl.c target/ctrl_cfg.c target/ctrl_pid.c target/ctrl_fpdc.c \
               target/ctrl_smc.c target/design.c target/reference.c
 TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c
+# the target's real-time support and LCM side (no CVODE)
+RT_SRC     := target/rt.c target/link.c
+
+# LCM types: C generated into build/lcmgen (no _publish/_subscribe: they allocate), and a
+# Java jar for lcm-spy
+LCM_TYPES  := $(wildcard lcmtypes/*.lcm)
+LCMGEN     := $(B)/lcmgen
+LCM_C      := $(patsubst lcmtypes/%.lcm,$(LCMGEN)/%.c,$(LCM_TYPES))
+LCM_H      := $(LCM_C:.c=.h)
+LCM_OBJ    := $(patsubst $(LCMGEN)/%.c,$(B)/obj/lcmgen/%.o,$(LCM_C))
+JAR        := $(B)/java/auv_lcmtypes.jar
 TEST_SRC   := tests/run_tests.c tests/test_cfg.c tests/test_model.c tests/test_integrator.c \
               tests/test_disturbance.c tests/test_plant.c tests/test_rng.c tests/test_smc.c \
-              tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c
+              tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c \
+              tests/test_link.c
 
 obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
 
@@ -49,21 +63,42 @@ LIB_MODEL  := $(B)/lib/libauvmodel.a
 LIB_PLANT  := $(B)/lib/libauvplant.a
 LIB_CTRL   := $(B)/lib/libauvctrl.a
 LIB_TOOLS  := $(B)/lib/libauvtools.a
+LIB_RT     := $(B)/lib/libauvrt.a
+LIB_LCMT   := $(B)/lib/libauvlcmtypes.a
 LIBS       := $(LIB_TOOLS) $(LIB_CTRL) $(LIB_PLANT) $(LIB_MODEL) $(LIB_COMMON)
 TOOL_BINS  := auv-sim auv-design auv-fis auv-table4
-BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS)) $(B)/bin/bench-plant
+PIL_BINS   := auv-plant auv-target auv-log2csv
+BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/bench-plant \
+              $(B)/bin/auv-pil
 TEST_BIN   := $(B)/tests/run-tests
 
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check
-all: $(BINS) $(TEST_BIN)
+all: $(BINS) $(TEST_BIN) $(JAR)
 
-$(B)/obj/%.o: %.c
+$(B)/obj/%.o: %.c | $(LCM_H)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 
-$(B)/obj/tests/%.o: tests/%.c
+$(LCMGEN)/%.c $(LCMGEN)/%.h: lcmtypes/%.lcm
+	@mkdir -p $(LCMGEN)
+	lcm-gen -c --c-no-pubsub --c-cpath $(LCMGEN) --c-hpath $(LCMGEN) $<
+
+# Generated code: lcm-gen's output compares function and object pointers and leaves a
+# parameter unused; it cannot be fixed without patching the generator, so these two
+# warnings are relaxed for build/lcmgen only.
+$(B)/obj/lcmgen/%.o: $(LCMGEN)/%.c $(LCM_H)
+	@mkdir -p $(dir $@)
+	$(CC) $(STD) $(WARN) -Wno-pedantic -Wno-unused-parameter $(OPT) -I$(LCMGEN) -c $< -o $@
+
+$(JAR): $(LCM_TYPES)
+	rm -rf $(B)/java/src $(B)/java/classes && mkdir -p $(B)/java/src $(B)/java/classes
+	lcm-gen -j --jpath $(B)/java/src $(LCM_TYPES)
+	javac -nowarn -cp $(LCM_JAR) -d $(B)/java/classes $$(find $(B)/java/src -name '*.java')
+	jar cf $@ -C $(B)/java/classes .
+
+$(B)/obj/tests/%.o: tests/%.c | $(LCM_H)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(CHECK_CFLAGS) -c $< -o $@
 
@@ -72,7 +107,9 @@ $(LIB_MODEL): $(call obj,$(MODEL_SRC))
 $(LIB_PLANT): $(call obj,$(PLANT_SRC))
 $(LIB_CTRL): $(call obj,$(CTRL_SRC))
 $(LIB_TOOLS): $(call obj,$(TOOLLIB_SRC))
-$(LIBS):
+$(LIB_RT): $(call obj,$(RT_SRC))
+$(LIB_LCMT): $(LCM_OBJ)
+$(LIBS) $(LIB_RT) $(LIB_LCMT):
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
@@ -81,21 +118,46 @@ $(B)/bin/auv-%: $(B)/obj/tools/auv_%.o $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $< $(PLANT_LDLIBS)
 
+# the target: controllers, model (for the design), RT support, LCM; no CVODE, no plotting
+$(B)/bin/auv-target: $(call obj,target/target_main.c) $(LIB_RT) $(LIB_CTRL) $(LIB_MODEL) \
+                     $(LIB_COMMON) $(LIB_LCMT)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm
+
+$(B)/bin/auv-plant: $(call obj,plant/plant_main.c) $(LIBS) $(LIB_LCMT)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $< $(PLANT_LDLIBS) $(LIB_LCMT) $(LCM_LIBS)
+
+$(B)/bin/auv-log2csv: $(call obj,tools/auv_log2csv.c) $(LIB_COMMON) $(LIB_LCMT)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS)
+
+$(B)/bin/auv-pil: tools/auv-pil.sh
+	@mkdir -p $(dir $@)
+	cp $< $@ && chmod 755 $@
+
 $(B)/bin/bench-plant: $(call obj,tools/bench_plant.c) $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $< $(PLANT_LDLIBS)
 
-$(TEST_BIN): $(call obj,$(TEST_SRC)) $(LIBS)
+$(TEST_BIN): $(call obj,$(TEST_SRC)) $(LIBS) $(LIB_RT) $(LIB_LCMT)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) -o $@ $(call obj,$(TEST_SRC)) $(PLANT_LDLIBS) $(CHECK_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $(call obj,$(TEST_SRC)) $(LIB_RT) $(PLANT_LDLIBS) $(LIB_LCMT) \
+	    $(LCM_LIBS) $(CHECK_LIBS)
+
+# LD_PRELOAD allocation counter for the target's zero-allocation test
+$(B)/tests/libmalloc_count.so: tests/malloc_count.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STD) $(WARN) -O2 -fPIC -shared -o $@ $<
 
 # make check / make demo first install missing Debian packages, then build and run.
 check:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory check-run
-check-run: $(BINS) $(TEST_BIN)
+check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so
 	cd tests && ../$(TEST_BIN)
 	tests/cli_test.sh $(B)/bin
+	tests/pil_test.sh $(B)/bin
 
 demo:
 	@tools/deps.sh --if-missing
@@ -112,9 +174,11 @@ bench-run: $(BINS)
 deps:
 	tools/deps.sh
 
-install: $(BINS)
+install: $(BINS) $(JAR)
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/auv-smc
-	install -m 755 $(addprefix $(B)/bin/,$(TOOL_BINS)) $(DESTDIR)$(PREFIX)/bin/
+	install -m 755 $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS) auv-pil) $(DESTDIR)$(PREFIX)/bin/
+	install -d $(DESTDIR)$(PREFIX)/share/java
+	install -m 644 $(JAR) $(DESTDIR)$(PREFIX)/share/java/
 	cp -r config $(DESTDIR)$(PREFIX)/share/auv-smc/
 
 FORMAT_FILES := $(wildcard common/*.[ch] plant/*.[ch] target/*.[ch] tools/*.[ch] tests/*.[ch])

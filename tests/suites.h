@@ -19,5 +19,6 @@ Suite *fpdc_suite(void);
 Suite *pid_suite(void);
 Suite *reference_suite(void);
 Suite *closedloop_suite(void);
+Suite *link_suite(void);
 
 #endif

@@ -5,7 +5,7 @@
 #   tools/deps.sh --list        print the package list
 set -eu
 PKGS="build-essential pkg-config libyaml-dev libsundials-dev liblapacke-dev check \
-liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jre-headless gnuplot-nox \
+liblcm-dev liblcm-bin liblcm-java libjchart2d-java libglib2.0-dev default-jdk-headless gnuplot-nox \
 rt-tests nftables xvfb iproute2 clang-format"
 
 if [ "${1:-}" = "--list" ]; then

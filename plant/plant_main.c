@@ -1,0 +1,428 @@
+/*
+ * auv-plant: the simulated vehicle of the PIL set-up (the paper's host PC role).
+ *
+ * Integrates the 6-DOF model with CVODE (plant.c) and publishes the measured state on LCM
+ * (AUV_STATE) each sample period; applies the fin command that comes back (AUV_FIN_CMD).
+ * --lockstep: publish state k, wait for the command answering k, integrate, repeat (as fast as
+ * both processes go, deterministic). Otherwise paced by the wall clock, the latest command held
+ * (ZOH), late and missing commands counted. Writes the run as CSV (the columns of auv-sim) and
+ * its metrics, and ends the run on AUV_RUN.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <lcm/lcm.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "auv_fin_cmd_t.h"
+#include "auv_reference_t.h"
+#include "auv_run_t.h"
+#include "auv_state_t.h"
+#include "cfg.h"
+#include "closedloop.h"
+#include "log.h"
+#include "metrics.h"
+#include "paths.h"
+#include "plant.h"
+#include "reference.h"
+#include "timeutil.h"
+#include "vehicle_cfg.h"
+
+static volatile sig_atomic_t g_stop = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    g_stop = 1;
+}
+
+static struct {
+    int64_t run_id;
+    auv_fin_cmd_t cmd; /* newest command of our run */
+    int have_cmd;
+    auv_reference_t ref; /* newest reference of our run */
+    int have_ref;
+    uint64_t cmds, refs, foreign, decode_errors;
+} g;
+
+static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    (void)ch;
+    (void)u;
+    auv_fin_cmd_t m;
+    if (auv_fin_cmd_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+        g.decode_errors++;
+        return;
+    }
+    if (m.run_id != g.run_id) {
+        g.foreign++;
+        return;
+    }
+    if (!g.have_cmd || m.state_seq >= g.cmd.state_seq)
+        g.cmd = m;
+    g.have_cmd = 1;
+    g.cmds++;
+}
+
+static void on_ref(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    (void)ch;
+    (void)u;
+    auv_reference_t m;
+    if (auv_reference_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+        g.decode_errors++;
+        return;
+    }
+    if (m.run_id != g.run_id) {
+        g.foreign++;
+        return;
+    }
+    if (!g.have_ref || m.state_seq >= g.ref.state_seq)
+        g.ref = m;
+    g.have_ref = 1;
+    g.refs++;
+}
+
+static int publish_state(lcm_t *lcm, int64_t boot, int64_t seq, double t, const double y[12],
+                         int last)
+{
+    static uint8_t buf[512];
+    auv_state_t s;
+    memset(&s, 0, sizeof s);
+    s.utime = time_now_us();
+    s.boot_id = boot;
+    s.run_id = g.run_id;
+    s.seq = seq;
+    s.t = t;
+    for (int i = 0; i < 6; i++) {
+        s.eta[i] = y[i];
+        s.nu[i] = y[6 + i];
+    }
+    s.flags = last ? 1 : 0;
+    const int n = auv_state_t_encode(buf, 0, (int)sizeof buf, &s);
+    return n > 0 && lcm_publish(lcm, "AUV_STATE", buf, (unsigned)n) == 0 ? 0 : -1;
+}
+
+static void publish_end(lcm_t *lcm)
+{
+    static uint8_t buf[128];
+    auv_run_t r = {time_now_us(), g.run_id, 2};
+    const int n = auv_run_t_encode(buf, 0, (int)sizeof buf, &r);
+    for (int i = 0; i < 3 && n > 0; i++) /* UDP may drop one; the target needs only one */
+        lcm_publish(lcm, "AUV_RUN", buf, (unsigned)n);
+}
+
+static void handle_for(lcm_t *lcm, int ms)
+{
+    struct pollfd p = {lcm_get_fileno(lcm), POLLIN, 0};
+    if (poll(&p, 1, ms) > 0 && (p.revents & POLLIN))
+        lcm_handle(lcm);
+}
+
+static void csv_row(FILE *f, const plant_sample_t *s, int have_ref, int have_cmd)
+{
+    plant_csv_fields(f, s);
+    if (have_ref)
+        fprintf(f, ",%.12g,%.12g,%.12g,%.12g", g.ref.psi_d, g.ref.z_d, g.ref.theta_d,
+                g.ref.theta_cmd);
+    else
+        fputs(",,,,", f);
+    fprintf(f, ",%d\n", have_cmd ? (int)g.cmd.flags : 0);
+}
+
+static void usage(FILE *f)
+{
+    fputs("Usage: auv-plant --scenario FILE [options]\n"
+          "\n"
+          "Simulates the vehicle for the scenario and exchanges state and fin commands with\n"
+          "auv-target over LCM.\n"
+          "\n"
+          "Options:\n"
+          "  --scenario FILE     run length, initial state, uncertainty, disturbance, noise\n"
+          "  --vehicle FILE      (default config/vehicle/remus100.yaml)\n"
+          "  --plant FILE        integrator and sample period (default config/plant.yaml)\n"
+          "  --lcm-url URL       LCM provider (default: LCM_DEFAULT_URL or LCM's default)\n"
+          "  --run-id N          run id carried by every message (default 1)\n"
+          "  --lockstep          wait for the command of each state (deterministic)\n"
+          "  --timeout S         lockstep: give up when no command comes for S s (default 10)\n"
+          "  --duration S        shorten the scenario to S seconds\n"
+          "  --out FILE.csv      the run (the columns of auv-sim); default standard output\n"
+          "  --metrics FILE.json the run's metrics (as auv-sim --metrics)\n"
+          "  --label NAME        controller name in the metrics (default pil)\n"
+          "  --set DOC.KEY=VALUE override a config value (vehicle, plant, scenario, disturbance)\n"
+          "  -q, --quiet         no summary\n"
+          "  -h, --help, -V, --version\n"
+          "\n"
+          "Exit status: 0 done, 1 failure (no answer, integrator), 2 bad arguments or config,\n"
+          "130 interrupted (the CSV then holds every sample up to the interruption).\n",
+          f);
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"scenario", required_argument, NULL, 'S'}, {"vehicle", required_argument, NULL, 'v'},
+        {"plant", required_argument, NULL, 'p'},    {"lcm-url", required_argument, NULL, 'l'},
+        {"run-id", required_argument, NULL, 'r'},   {"lockstep", no_argument, NULL, 'L'},
+        {"timeout", required_argument, NULL, 'T'},  {"duration", required_argument, NULL, 'd'},
+        {"out", required_argument, NULL, 'o'},      {"metrics", required_argument, NULL, 'M'},
+        {"set", required_argument, NULL, 's'},      {"quiet", no_argument, NULL, 'q'},
+        {"label", required_argument, NULL, 'b'},    {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, 'V'},        {NULL, 0, NULL, 0}};
+    static cfg_overrides_t ovr;
+    const char *sfile = NULL, *vfile = NULL, *pfile = NULL, *url = NULL, *out_file = NULL;
+    const char *metrics_file = NULL, *duration = NULL, *label = "pil";
+    char vb[512], pb[512], arg[64];
+    int lockstep = 0, quiet = 0, c;
+    double timeout = 10.0;
+    cfg_error_t err;
+    g.run_id = 1;
+
+    log_set_program("auv-plant");
+    while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
+        char *end = NULL;
+        switch (c) {
+        case 'S':
+            sfile = optarg;
+            break;
+        case 'v':
+            vfile = optarg;
+            break;
+        case 'p':
+            pfile = optarg;
+            break;
+        case 'l':
+            url = optarg;
+            break;
+        case 'r':
+            g.run_id = strtoll(optarg, &end, 10);
+            if (*end != '\0' || g.run_id <= 0) {
+                log_error("--run-id: expected a whole number > 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'L':
+            lockstep = 1;
+            break;
+        case 'T':
+            timeout = strtod(optarg, &end);
+            if (*end != '\0' || !(timeout > 0)) {
+                log_error("--timeout: expected seconds > 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'd':
+            duration = optarg;
+            break;
+        case 'o':
+            out_file = optarg;
+            break;
+        case 'M':
+            metrics_file = optarg;
+            break;
+        case 'b':
+            label = optarg;
+            break;
+        case 's':
+            if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
+                log_error("%s", err.msg);
+                return 2;
+            }
+            break;
+        case 'q':
+            quiet = 1;
+            break;
+        case 'h':
+            usage(stdout);
+            return 0;
+        case 'V':
+            printf("auv-plant %s\n", AUV_VERSION);
+            return 0;
+        default:
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (optind < argc || sfile == NULL) {
+        log_error("%s", optind < argc ? "unexpected argument (see --help)"
+                                      : "--scenario FILE is required (see --help)");
+        return 2;
+    }
+    if (duration != NULL) {
+        snprintf(arg, sizeof arg, "scenario.duration=%s", duration);
+        if (cfg_overrides_add(&ovr, arg, &err) != 0) {
+            log_error("%s", err.msg);
+            return 2;
+        }
+    }
+    static model_params_t vehicle;
+    static plant_settings_t set;
+    static scenario_t scn;
+    if (vehicle_load(vfile ? vfile : paths_config("vehicle/remus100.yaml", vb, sizeof vb), &vehicle,
+                     &ovr, &err) ||
+        cfg_load_file(pfile ? pfile : paths_config("plant.yaml", pb, sizeof pb), "plant",
+                      &plant_settings_schema, &set, &ovr, &err) ||
+        scenario_load(sfile, &scn, &ovr, &err) ||
+        cfg_overrides_check_used(&ovr, "vehicle, plant, scenario, disturbance", &err)) {
+        log_error("%s", err.msg);
+        return 2;
+    }
+    FILE *out = stdout;
+    if (out_file != NULL && strcmp(out_file, "-") != 0 && (out = fopen(out_file, "w")) == NULL) {
+        log_error("cannot write %s: %s", out_file, strerror(errno));
+        return 2;
+    }
+    static plant_t plant;
+    double x0[MODEL_NX];
+    run_initial_state(&scn.initial, &vehicle, x0);
+    if (plant_init(&plant, &vehicle, &set, &scn.plant, 0.0, x0) != 0)
+        return 1;
+    lcm_t *lcm = lcm_create(url);
+    if (lcm == NULL) {
+        log_error("lcm_create(%s) failed: no network for LCM (see README: network namespace)",
+                  url ? url : "default URL");
+        plant_free(&plant);
+        return 1;
+    }
+    if (lcm_subscribe(lcm, "AUV_FIN_CMD", on_cmd, NULL) == NULL ||
+        lcm_subscribe(lcm, "AUV_REFERENCE", on_ref, NULL) == NULL) {
+        log_error("lcm_subscribe failed");
+        lcm_destroy(lcm);
+        plant_free(&plant);
+        return 1;
+    }
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+
+    const double dt = set.sample_period;
+    const long n = (long)llround(scn.duration / dt);
+    cl_trace_t tr = {malloc((size_t)(n + 1) * sizeof(cl_sample_t)), 0};
+    if (tr.s == NULL) {
+        log_error("out of memory for %ld samples", n + 1);
+        return 1;
+    }
+    const int64_t boot = time_random_id();
+    const fin_cmd_t neutral = {0.0, 0.0, vehicle.prop.X_prop};
+    fin_cmd_t held = neutral;
+    plant_sample_t smp;
+    double y[MODEL_NX];
+    uint64_t late = 0, missing = 0;
+    int rc = 0;
+    const int64_t w0 = time_mono_ns();
+    int64_t next = w0;
+    plant_csv_header_fields(out);
+    fputs(",psi_d,z_d,theta_d,theta_cmd,ctrl_flags\n", out);
+    for (long k = 0; k <= n && !g_stop; k++) {
+        const double t = plant.t;
+        plant_measure(&plant, y);
+        if (lockstep) {
+            /* publish, then wait for the answer to exactly this state; republish every
+             * 100 ms meanwhile (the target may start later, a datagram may be lost) */
+            const int64_t deadline = time_mono_ns() + (int64_t)(timeout * 1e9);
+            int64_t resend = 0;
+            while (!g_stop &&
+                   !(g.have_cmd && g.cmd.state_seq == k && g.have_ref && g.ref.state_seq == k)) {
+                const int64_t now = time_mono_ns();
+                if (now >= resend) {
+                    publish_state(lcm, boot, k, t, y, k == n);
+                    resend = now + 100000000;
+                }
+                if (now > deadline) {
+                    log_error("no command answered state %ld (t = %.2f s) within %.1f s: is "
+                              "auv-target running on the same LCM URL and run id %lld?",
+                              k, t, timeout, (long long)g.run_id);
+                    rc = 1;
+                    break;
+                }
+                handle_for(lcm, 10);
+            }
+            if (rc != 0 || g_stop)
+                break;
+            held = (fin_cmd_t){g.cmd.rudder, g.cmd.elevator, g.cmd.thrust};
+        } else {
+            /* wall-clock pacing: sleep to the sample's deadline, take the newest command */
+            struct timespec ts = {(time_t)(next / 1000000000), (long)(next % 1000000000)};
+            while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR && !g_stop) {
+            }
+            next += (int64_t)llround(dt * 1e9);
+            for (int i = 0; i < 1000; i++) { /* drain what is queued */
+                struct pollfd p = {lcm_get_fileno(lcm), POLLIN, 0};
+                if (poll(&p, 1, 0) <= 0)
+                    break;
+                lcm_handle(lcm);
+            }
+            if (k > 0) {
+                if (!g.have_cmd)
+                    missing++;
+                else if (g.cmd.state_seq != k - 1)
+                    late++; /* no answer to the last state: hold the newest we have */
+            }
+            if (g.have_cmd)
+                held = (fin_cmd_t){g.cmd.rudder, g.cmd.elevator, g.cmd.thrust};
+            publish_state(lcm, boot, k, t, y, k == n);
+        }
+        plant.cmd = held;
+        plant_sample(&plant, &smp);
+        smp.cmd = held;
+        const int ref_ok = g.have_ref && (!lockstep || g.ref.state_seq == k);
+        csv_row(out, &smp, ref_ok, g.have_cmd);
+        cl_sample_t *cs = &tr.s[tr.n++];
+        memset(cs, 0, sizeof *cs);
+        cs->t = t;
+        cs->psi = smp.x[MX_PSI];
+        cs->z = smp.x[MX_Z];
+        cs->theta = smp.x[MX_THETA];
+        cs->u = smp.x[MX_U];
+        cs->psi_d = ref_ok ? g.ref.psi_d : NAN;
+        cs->z_d = ref_ok ? g.ref.z_d : NAN;
+        cs->theta_d = ref_ok ? g.ref.theta_d : NAN;
+        cs->theta_cmd = ref_ok ? g.ref.theta_cmd : NAN;
+        cs->rudder = held.rudder;
+        cs->elevator = held.elevator;
+        if (k == n)
+            break;
+        if (plant_step(&plant, &held) != 0) {
+            log_error("%s", plant.err);
+            rc = 1;
+            break;
+        }
+    }
+    publish_end(lcm);
+    const double wall = (double)(time_mono_ns() - w0) * 1e-9;
+    if (fflush(out) != 0 || (out != stdout && fclose(out) != 0)) {
+        log_error("writing %s failed: %s", out_file ? out_file : "standard output",
+                  strerror(errno));
+        rc = 1;
+    }
+    if (rc == 0 && metrics_file != NULL && tr.n > 1) {
+        metrics_t m;
+        metrics_compute(&tr, &scn, dt, &m);
+        FILE *f = fopen(metrics_file, "w");
+        if (f == NULL || metrics_write_json(f, &m, label, scn.name) || fclose(f) != 0) {
+            log_error("cannot write %s", metrics_file);
+            rc = 1;
+        }
+    }
+    if (g_stop && rc == 0) {
+        log_warn("interrupted at t = %.2f s; the CSV holds every sample up to it", plant.t);
+        rc = 130;
+    }
+    if (!quiet)
+        log_info("%s: %zu samples in %.2f s (%.0f steps/s), %llu commands, %llu late, "
+                 "%llu missing, %llu foreign, %llu undecodable",
+                 lockstep ? "lockstep" : "paced", tr.n, wall, wall > 0 ? (double)tr.n / wall : 0.0,
+                 (unsigned long long)g.cmds, (unsigned long long)late, (unsigned long long)missing,
+                 (unsigned long long)g.foreign, (unsigned long long)g.decode_errors);
+    free(tr.s);
+    lcm_destroy(lcm);
+    plant_free(&plant);
+    return rc;
+}

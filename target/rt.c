@@ -1,0 +1,142 @@
+/* sched_setaffinity and CPU_SET are GNU extensions. */
+#define _GNU_SOURCE
+#include "rt.h"
+
+#include <errno.h>
+#include <math.h>
+#include <sched.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/mman.h>
+
+void rt_sched_start(rt_sched_t *s, int64_t now_ns, int64_t period_ns)
+{
+    memset(s, 0, sizeof *s);
+    s->period_ns = period_ns;
+    s->next_ns = now_ns + period_ns;
+}
+
+uint64_t rt_sched_next(rt_sched_t *s, int64_t now_ns)
+{
+    uint64_t skipped = 0;
+    s->cycles++;
+    s->next_ns += s->period_ns;
+    if (now_ns > s->next_ns) {
+        /* the cycle ran past one or more deadlines: skip those strictly in the past
+         * (cyclictest style); a deadline equal to now still runs, with zero latency */
+        const int64_t behind = now_ns - s->next_ns;
+        skipped = (uint64_t)((behind + s->period_ns - 1) / s->period_ns);
+        s->next_ns += (int64_t)skipped * s->period_ns;
+        s->overruns += skipped;
+        s->overrun_events++;
+    }
+    return skipped;
+}
+
+void rt_hist_reset(rt_hist_t *h)
+{
+    memset(h, 0, sizeof *h);
+    h->min_ns = INT64_MAX;
+    h->max_ns = INT64_MIN;
+}
+
+void rt_hist_add(rt_hist_t *h, int64_t ns)
+{
+    const int64_t us = ns < 0 ? 0 : ns / 1000;
+    if (us < RT_HIST_BINS)
+        h->bin[us]++;
+    else
+        h->overflow++;
+    if (ns < h->min_ns)
+        h->min_ns = ns;
+    if (ns > h->max_ns) {
+        h->max_ns = ns;
+        h->max_at = h->n;
+    }
+    h->sum_ns += (double)ns;
+    h->n++;
+}
+
+double rt_hist_pct(const rt_hist_t *h, double p)
+{
+    if (h->n == 0)
+        return NAN;
+    const double want = p / 100.0 * (double)h->n;
+    uint64_t acc = 0;
+    for (int i = 0; i < RT_HIST_BINS; i++) {
+        acc += h->bin[i];
+        if ((double)acc >= want && acc > 0)
+            return (double)(i + 1);
+    }
+    return (double)h->max_ns / 1000.0;
+}
+
+double rt_hist_mean_us(const rt_hist_t *h)
+{
+    return h->n ? h->sum_ns / (double)h->n / 1000.0 : NAN;
+}
+
+static void jnum(FILE *f, const char *k, double v, int comma)
+{
+    if (isfinite(v))
+        fprintf(f, "\"%s\": %.3f%s", k, v, comma ? ", " : "");
+    else
+        fprintf(f, "\"%s\": null%s", k, comma ? ", " : "");
+}
+
+void rt_hist_json(FILE *f, const rt_hist_t *h)
+{
+    fputc('{', f);
+    jnum(f, "min", h->n ? (double)h->min_ns / 1000.0 : NAN, 1);
+    jnum(f, "p50", rt_hist_pct(h, 50.0), 1);
+    jnum(f, "p99", rt_hist_pct(h, 99.0), 1);
+    jnum(f, "max", h->n ? (double)h->max_ns / 1000.0 : NAN, 1);
+    jnum(f, "mean", rt_hist_mean_us(h), 0);
+    fputc('}', f);
+}
+
+/* Touches a stack region so that its pages are resident before the loop (cyclictest). */
+static void prefault_stack(size_t bytes)
+{
+    unsigned char buf[64 * 1024];
+    volatile unsigned char *p = buf;
+    for (size_t i = 0; i < sizeof buf; i += 4096)
+        p[i] = 0;
+    if (bytes > sizeof buf)
+        prefault_stack(bytes - sizeof buf);
+}
+
+static void add_warn(rt_report_t *r, const char *what, int err)
+{
+    const size_t l = strlen(r->warn);
+    snprintf(r->warn + l, sizeof r->warn - l, "%s%s (%s)", l ? "; " : "", what, strerror(err));
+}
+
+int rt_setup(const rt_opts_t *o, rt_report_t *r)
+{
+    memset(r, 0, sizeof *r);
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0)
+        r->locked = 1;
+    else
+        add_warn(r, "mlockall refused", errno);
+    prefault_stack(o->prefault_stack);
+    if (o->cpu >= 0) {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(o->cpu, &set);
+        if (sched_setaffinity(0, sizeof set, &set) == 0)
+            r->pinned = 1;
+        else
+            add_warn(r, "sched_setaffinity refused", errno);
+    }
+    struct sched_param sp;
+    memset(&sp, 0, sizeof sp);
+    sp.sched_priority = o->priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) == 0)
+        r->fifo = 1;
+    else
+        add_warn(r, "SCHED_FIFO refused", errno);
+    if (o->require_rt && (!r->fifo || !r->locked || (o->cpu >= 0 && !r->pinned)))
+        return -EPERM;
+    return 0;
+}

@@ -1,0 +1,466 @@
+/*
+ * auv-target: the real-time controller of the PIL set-up (the paper's Axiomtek SBC role).
+ *
+ * Init loads the controller, the scenario's references and the vehicle (for the design), then
+ * locks memory, pre-faults the stack, pins a CPU and switches to SCHED_FIFO (cyclictest's
+ * order). After init the loop neither allocates, prints, locks nor touches files: it sleeps to
+ * absolute deadlines, drains LCM keeping the newest state, runs the controller and publishes
+ * the command from a static buffer. Missed periods are skipped and counted. In lockstep it
+ * answers each state as it arrives instead, with the same controller code.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <lcm/lcm.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "auv_fin_cmd_t.h"
+#include "auv_reference_t.h"
+#include "auv_run_t.h"
+#include "auv_state_t.h"
+#include "auv_target_status_t.h"
+#include "cfg.h"
+#include "ctrl.h"
+#include "link.h"
+#include "log.h"
+#include "paths.h"
+#include "reference.h"
+#include "rt.h"
+#include "timeutil.h"
+#include "vehicle_cfg.h"
+
+#define MSG_BUF 512
+
+static volatile sig_atomic_t g_stop = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    g_stop = 1;
+}
+
+/* Everything the loop touches, allocated once (static storage). */
+static struct {
+    lcm_t *lcm;
+    state_mailbox_t mb;
+    ctrl_t ctrl;
+    refgen_t ref;
+    scenario_t scn;
+    double period; /* [s] */
+    int64_t boot_id, run_id;
+    int64_t last_seq; /* seq of the last state answered, -1 none */
+    int64_t cmd_seq;
+    int resend; /* a repeat of the last answered state arrived */
+    int run_over;
+    rt_sched_t sched;
+    rt_hist_t wake, compute;
+    link_counters_t cnt;
+    uint8_t cmd_buf[MSG_BUF], ref_buf[MSG_BUF], st_buf[MSG_BUF];
+    int cmd_len;
+    int64_t publish_errors;
+} g;
+
+static void on_state(const lcm_recv_buf_t *rb, const char *ch, void *user)
+{
+    (void)ch;
+    (void)user;
+    const uint64_t old = g.mb.old;
+    mailbox_offer(&g.mb, rb->data, (int)rb->data_size);
+    if (g.mb.old != old && g.mb.msg.seq == g.last_seq)
+        g.resend = 1; /* the plant did not hear our answer: say it again, do not recompute */
+}
+
+static void on_run(const lcm_recv_buf_t *rb, const char *ch, void *user)
+{
+    (void)ch;
+    (void)user;
+    auv_run_t m;
+    if (auv_run_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+        g.mb.decode_errors++;
+        return;
+    }
+    if ((g.run_id == 0 || m.run_id == g.run_id) && m.event == 2)
+        g.run_over = 1;
+}
+
+static void publish(const char *channel, const uint8_t *buf, int len)
+{
+    if (len < 0 || lcm_publish(g.lcm, channel, buf, (unsigned)len) != 0)
+        g.publish_errors++;
+}
+
+/* One control step for state s: reference, controller, reference and command messages. */
+static void answer(const auv_state_t *s)
+{
+    double x[MODEL_NX];
+    for (int i = 0; i < 6; i++) {
+        x[i] = s->eta[i];
+        x[6 + i] = s->nu[i];
+    }
+    /* dt from the sample count, so that consecutive states give exactly the offline dt */
+    const int64_t steps = g.last_seq < 0 ? 1 : s->seq - g.last_seq;
+    const double dt = (double)(steps > 0 ? steps : 1) * g.period;
+    ctrl_ref_t r;
+    ctrl_out_t o;
+    refgen_step(&g.ref, s->t, dt, &r);
+    ctrl_step(&g.ctrl, &r, x, dt, &o);
+    const int64_t now = time_now_us();
+    auv_reference_t rm = {now, g.run_id, s->seq, r.psi_d, r.r_d, r.z_d, r.theta_d, o.theta_cmd};
+    publish("AUV_REFERENCE", g.ref_buf,
+            auv_reference_t_encode(g.ref_buf, 0, (int)sizeof g.ref_buf, &rm));
+    auv_fin_cmd_t cm = {now,      g.boot_id, g.run_id,   ++g.cmd_seq, s->seq,
+                        s->utime, o.rudder,  o.elevator, o.thrust,    (int32_t)o.flags};
+    g.cmd_len = auv_fin_cmd_t_encode(g.cmd_buf, 0, (int)sizeof g.cmd_buf, &cm);
+    publish("AUV_FIN_CMD", g.cmd_buf, g.cmd_len);
+    g.last_seq = s->seq;
+}
+
+static void publish_status(int realtime, int locked)
+{
+    auv_target_status_t st;
+    g.cnt.decode_errors = g.mb.decode_errors;
+    status_fill(&st, time_now_us(), g.boot_id, g.run_id, &g.sched, &g.wake, &g.compute, &g.cnt,
+                realtime, locked);
+    publish("AUV_TARGET_STATUS", g.st_buf,
+            auv_target_status_t_encode(g.st_buf, 0, (int)sizeof g.st_buf, &st));
+}
+
+/* Handles whatever LCM has queued, without blocking. */
+static void drain(int fd)
+{
+    struct pollfd p = {fd, POLLIN, 0};
+    while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
+        if (lcm_handle(g.lcm) != 0)
+            break;
+}
+
+static void loop_periodic(int fd, int realtime, int locked, double max_s)
+{
+    const int64_t t_start = time_mono_ns();
+    int64_t last_status = t_start;
+    rt_sched_start(&g.sched, t_start, (int64_t)llround(g.period * 1e9));
+    while (!g_stop && !g.run_over) {
+        struct timespec ts = {(time_t)(g.sched.next_ns / 1000000000),
+                              (long)(g.sched.next_ns % 1000000000)};
+        const int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL);
+        if (rc == EINTR)
+            continue; /* a signal: look at the flags */
+        const int64_t wake = time_mono_ns();
+        rt_hist_add(&g.wake, wake - g.sched.next_ns);
+        drain(fd);
+        auv_state_t s;
+        if (mailbox_take(&g.mb, &s))
+            answer(&s);
+        else
+            g.cnt.stale_cycles++;
+        const int64_t done = time_mono_ns();
+        rt_hist_add(&g.compute, done - wake);
+        if (done - last_status >= 1000000000) {
+            publish_status(realtime, locked);
+            last_status = done;
+        }
+        if (max_s > 0 && (double)(done - t_start) * 1e-9 >= max_s)
+            break;
+        rt_sched_next(&g.sched, time_mono_ns());
+    }
+}
+
+static void loop_lockstep(int fd, int realtime, int locked, double max_s)
+{
+    const int64_t t_start = time_mono_ns();
+    int64_t last_status = t_start;
+    g.sched.period_ns = (int64_t)llround(g.period * 1e9);
+    while (!g_stop && !g.run_over) {
+        struct pollfd p = {fd, POLLIN, 0};
+        if (poll(&p, 1, 100) > 0 && (p.revents & POLLIN))
+            lcm_handle(g.lcm);
+        auv_state_t s;
+        const int64_t t0 = time_mono_ns();
+        if (mailbox_take(&g.mb, &s)) {
+            answer(&s);
+            g.resend = 0;
+            rt_hist_add(&g.compute, time_mono_ns() - t0);
+            g.sched.cycles++;
+        } else if (g.resend) {
+            publish("AUV_FIN_CMD", g.cmd_buf, g.cmd_len);
+            g.resend = 0;
+        }
+        const int64_t now = time_mono_ns();
+        if (now - last_status >= 1000000000) {
+            publish_status(realtime, locked);
+            last_status = now;
+        }
+        if (max_s > 0 && (double)(now - t_start) * 1e-9 >= max_s)
+            break;
+    }
+}
+
+static int write_stats(const char *path, const char *mode, const rt_report_t *rt)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        log_error("cannot write %s: %s", path, strerror(errno));
+        return -1;
+    }
+    fprintf(f,
+            "{\n  \"mode\": \"%s\",\n  \"period_s\": %.6g,\n  \"cycles\": %llu,\n"
+            "  \"overruns\": %llu,\n  \"overrun_events\": %llu,\n  \"wake_latency_us\": ",
+            mode, g.period, (unsigned long long)g.sched.cycles,
+            (unsigned long long)g.sched.overruns, (unsigned long long)g.sched.overrun_events);
+    rt_hist_json(f, &g.wake);
+    fputs(",\n  \"compute_us\": ", f);
+    rt_hist_json(f, &g.compute);
+    fprintf(f,
+            ",\n  \"stale_cycles\": %llu,\n  \"decode_errors\": %llu,\n"
+            "  \"states_received\": %llu,\n  \"states_superseded\": %llu,\n"
+            "  \"states_old\": %llu,\n  \"states_foreign\": %llu,\n"
+            "  \"publish_errors\": %lld,\n  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
+            (unsigned long long)g.cnt.stale_cycles, (unsigned long long)g.mb.decode_errors,
+            (unsigned long long)g.mb.received, (unsigned long long)g.mb.superseded,
+            (unsigned long long)g.mb.old, (unsigned long long)g.mb.foreign,
+            (long long)g.publish_errors, rt->fifo ? "true" : "false",
+            rt->locked ? "true" : "false");
+    if (fclose(f) != 0) {
+        log_error("writing %s failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static void usage(FILE *f)
+{
+    fputs("Usage: auv-target --controller FILE --scenario FILE [options]\n"
+          "\n"
+          "Runs a controller in real time against the vehicle state on LCM (AUV_STATE) and\n"
+          "publishes fin commands (AUV_FIN_CMD), references (AUV_REFERENCE) and a 1 Hz status\n"
+          "(AUV_TARGET_STATUS). Exits when the plant ends the run (AUV_RUN), on SIGINT/SIGTERM,\n"
+          "or after --duration.\n"
+          "\n"
+          "Options:\n"
+          "  --controller FILE   controller file (config/controller/*.yaml)\n"
+          "  --scenario FILE     scenario whose references to track\n"
+          "  --vehicle FILE      vehicle for the design (default config/vehicle/remus100.yaml)\n"
+          "  --plant FILE        sample period (default config/plant.yaml)\n"
+          "  --speed FILE        speed loop (default config/controller/speed.yaml)\n"
+          "  --lcm-url URL       LCM provider (default: LCM_DEFAULT_URL or LCM's default)\n"
+          "  --run-id N          answer only states of run N (default: any)\n"
+          "  --lockstep          answer each state as it arrives instead of a periodic loop\n"
+          "  --priority N        SCHED_FIFO priority, 1..99 (default 80)\n"
+          "  --cpu N             pin to CPU N\n"
+          "  --require-rt        fail if SCHED_FIFO, mlockall or the CPU pinning is refused\n"
+          "                      (default: one warning, then carry on)\n"
+          "  --duration S        stop after S seconds of wall time\n"
+          "  --stats FILE.json   write loop statistics on exit\n"
+          "  --set DOC.KEY=VALUE override a config value (controller, scenario, vehicle,\n"
+          "                      plant, speed, disturbance)\n"
+          "  -q, --quiet         no summary\n"
+          "  -h, --help, -V, --version\n"
+          "\n"
+          "Exit status: 0 done, 1 runtime failure (or --require-rt refused), 2 bad arguments\n"
+          "or config.\n",
+          f);
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {{"controller", required_argument, NULL, 'c'},
+                                         {"scenario", required_argument, NULL, 'S'},
+                                         {"vehicle", required_argument, NULL, 'v'},
+                                         {"plant", required_argument, NULL, 'p'},
+                                         {"speed", required_argument, NULL, 'u'},
+                                         {"lcm-url", required_argument, NULL, 'l'},
+                                         {"run-id", required_argument, NULL, 'r'},
+                                         {"lockstep", no_argument, NULL, 'L'},
+                                         {"priority", required_argument, NULL, 'P'},
+                                         {"cpu", required_argument, NULL, 'C'},
+                                         {"require-rt", no_argument, NULL, 'R'},
+                                         {"duration", required_argument, NULL, 'd'},
+                                         {"stats", required_argument, NULL, 'o'},
+                                         {"set", required_argument, NULL, 's'},
+                                         {"quiet", no_argument, NULL, 'q'},
+                                         {"help", no_argument, NULL, 'h'},
+                                         {"version", no_argument, NULL, 'V'},
+                                         {NULL, 0, NULL, 0}};
+    static cfg_overrides_t ovr;
+    const char *cfile = NULL, *sfile = NULL, *vfile = NULL, *pfile = NULL, *spfile = NULL;
+    const char *url = NULL, *stats = NULL;
+    char vb[512], pb[512], sb[512];
+    int lockstep = 0, quiet = 0, c;
+    double max_s = 0.0;
+    rt_opts_t ro = {80, -1, 0, 256 * 1024};
+    cfg_error_t err;
+
+    log_set_program("auv-target");
+    while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
+        char *end = NULL;
+        switch (c) {
+        case 'c':
+            cfile = optarg;
+            break;
+        case 'S':
+            sfile = optarg;
+            break;
+        case 'v':
+            vfile = optarg;
+            break;
+        case 'p':
+            pfile = optarg;
+            break;
+        case 'u':
+            spfile = optarg;
+            break;
+        case 'l':
+            url = optarg;
+            break;
+        case 'r':
+            g.run_id = strtoll(optarg, &end, 10);
+            if (*end != '\0' || g.run_id < 0) {
+                log_error("--run-id: expected a whole number >= 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'L':
+            lockstep = 1;
+            break;
+        case 'P':
+            ro.priority = (int)strtol(optarg, &end, 10);
+            if (*end != '\0' || ro.priority < 1 || ro.priority > 99) {
+                log_error("--priority: expected 1..99, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'C':
+            ro.cpu = (int)strtol(optarg, &end, 10);
+            if (*end != '\0' || ro.cpu < 0 || ro.cpu > 1023) {
+                log_error("--cpu: expected a CPU number, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'R':
+            ro.require_rt = 1;
+            break;
+        case 'd':
+            max_s = strtod(optarg, &end);
+            if (*end != '\0' || !(max_s > 0)) {
+                log_error("--duration: expected seconds > 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'o':
+            stats = optarg;
+            break;
+        case 's':
+            if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
+                log_error("%s", err.msg);
+                return 2;
+            }
+            break;
+        case 'q':
+            quiet = 1;
+            break;
+        case 'h':
+            usage(stdout);
+            return 0;
+        case 'V':
+            printf("auv-target %s\n", AUV_VERSION);
+            return 0;
+        default:
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (optind < argc || cfile == NULL || sfile == NULL) {
+        log_error("%s", optind < argc ? "unexpected argument (see --help)"
+                                      : "--controller FILE and --scenario FILE are required");
+        return 2;
+    }
+    static model_params_t vehicle;
+    static plant_settings_t set;
+    static ctrl_config_t cc;
+    static speed_params_t sp;
+    if (vehicle_load(vfile ? vfile : paths_config("vehicle/remus100.yaml", vb, sizeof vb), &vehicle,
+                     &ovr, &err) ||
+        cfg_load_file(pfile ? pfile : paths_config("plant.yaml", pb, sizeof pb), "plant",
+                      &plant_settings_schema, &set, &ovr, &err) ||
+        cfg_load_file(spfile ? spfile : paths_config("controller/speed.yaml", sb, sizeof sb),
+                      "speed", &speed_schema, &sp, &ovr, &err) ||
+        cfg_load_file(cfile, "controller", &ctrl_schema, &cc, &ovr, &err) ||
+        scenario_load(sfile, &g.scn, &ovr, &err) ||
+        cfg_overrides_check_used(&ovr, "controller, scenario, vehicle, plant, speed, disturbance",
+                                 &err)) {
+        log_error("%s", err.msg);
+        return 2;
+    }
+    if (ctrl_init(&g.ctrl, &cc, &sp, &vehicle) != 0)
+        return 1;
+    g.period = set.sample_period;
+    double x0[MODEL_NX];
+    run_initial_state(&g.scn.initial, &vehicle, x0);
+    const double U = model_trim_speed(&vehicle);
+    refgen_init(&g.ref, &g.scn, x0[MX_PSI], x0[MX_Z], U, isnan(sp.u_d) ? U : sp.u_d);
+    mailbox_init(&g.mb, g.run_id);
+    rt_hist_reset(&g.wake);
+    rt_hist_reset(&g.compute);
+    g.boot_id = time_random_id();
+    g.last_seq = -1;
+
+    g.lcm = lcm_create(url);
+    if (g.lcm == NULL) {
+        log_error("lcm_create(%s) failed: no network for LCM (see README: network namespace)",
+                  url ? url : "default URL");
+        return 1;
+    }
+    if (lcm_subscribe(g.lcm, "AUV_STATE", on_state, NULL) == NULL ||
+        lcm_subscribe(g.lcm, "AUV_RUN", on_run, NULL) == NULL) {
+        log_error("lcm_subscribe failed");
+        lcm_destroy(g.lcm);
+        return 1;
+    }
+    const int fd = lcm_get_fileno(g.lcm);
+
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+
+    rt_report_t rt;
+    if (rt_setup(&ro, &rt) != 0) {
+        log_error("real time refused and --require-rt given: %s", rt.warn);
+        lcm_destroy(g.lcm);
+        return 1;
+    }
+    if (rt.warn[0])
+        log_warn("%s; running without real-time guarantees", rt.warn);
+    if (!quiet)
+        log_info("%s, %s at %.0f Hz, %s%s, run id %lld", cc.name,
+                 lockstep ? "lockstep" : "periodic", 1.0 / g.period,
+                 rt.fifo ? "SCHED_FIFO" : "SCHED_OTHER", rt.locked ? ", memory locked" : "",
+                 (long long)g.run_id);
+
+    if (lockstep)
+        loop_lockstep(fd, rt.fifo, rt.locked, max_s);
+    else
+        loop_periodic(fd, rt.fifo, rt.locked, max_s);
+
+    publish_status(rt.fifo, rt.locked);
+    int rc = 0;
+    if (stats != NULL && write_stats(stats, lockstep ? "lockstep" : "periodic", &rt) != 0)
+        rc = 1;
+    if (!quiet)
+        log_info("%s: %llu cycles, %llu overruns, %llu stale, wake-up p99 %.0f us, compute max "
+                 "%.0f us",
+                 g.run_over ? "run ended"
+                 : g_stop   ? "stopped by signal"
+                            : "duration reached",
+                 (unsigned long long)g.sched.cycles, (unsigned long long)g.sched.overruns,
+                 (unsigned long long)g.cnt.stale_cycles, rt_hist_pct(&g.wake, 99.0),
+                 g.compute.n ? (double)g.compute.max_ns / 1000.0 : 0.0);
+    lcm_destroy(g.lcm);
+    return rc;
+}

@@ -1,0 +1,130 @@
+#!/bin/sh
+# auv-pil: a processor-in-the-loop run. auv-target (the controller, real time) and
+# auv-plant (the vehicle, CVODE) as two processes talking LCM, inside a private network
+# namespace with only loopback and a multicast route on lo, so that nothing is sent
+# anywhere else. lcm-logger records the run.
+#
+# Leaves in DIR: plant.csv (the run, auv-sim's columns), metrics.json, target-stats.json,
+# run.lcmlog, and the two processes' messages in plant.log and target.log.
+set -eu
+
+usage() {
+    cat <<'EOF'
+Usage: auv-pil --controller FILE --scenario FILE [--lockstep] [--out DIR] [options]
+
+Runs the controller on auv-target and the vehicle on auv-plant, connected by LCM inside a
+private network namespace (unshare -n as root, unshare -rn otherwise).
+
+Options:
+  --controller FILE   controller file (config/controller/*.yaml)
+  --scenario FILE     scenario file (config/scenario/*.yaml)
+  --lockstep          deterministic: the plant waits for each command (default: real time,
+                      paced by the wall clock)
+  --out DIR           output folder (default out/pil)
+  --duration S        shorten the scenario to S seconds
+  --run-id N          run id (default: the shell's pid)
+  --target-args ARGS  more arguments for auv-target (e.g. "--priority 80 --cpu 1")
+  --plant-args ARGS   more arguments for auv-plant (e.g. "--set plant.integrator.rtol=1e-7")
+  --no-log            do not run lcm-logger
+  -h, --help          this text
+
+Exit status: 0 when both processes succeeded, 1 when either failed, 2 bad arguments.
+EOF
+}
+
+BIN=$(cd "$(dirname "$0")" && pwd)
+controller= scenario= lockstep= out=out/pil duration= runid=$$ targs= pargs= log=1
+inside=
+while [ $# -gt 0 ]; do
+    case "$1" in
+    --controller) controller=$2; shift 2 ;;
+    --scenario) scenario=$2; shift 2 ;;
+    --lockstep) lockstep=--lockstep; shift ;;
+    --out) out=$2; shift 2 ;;
+    --duration) duration=$2; shift 2 ;;
+    --run-id) runid=$2; shift 2 ;;
+    --target-args) targs=$2; shift 2 ;;
+    --plant-args) pargs=$2; shift 2 ;;
+    --no-log) log=; shift ;;
+    --inside) inside=1; shift ;;
+    -h | --help) usage; exit 0 ;;
+    *) echo "auv-pil: error: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+    esac
+done
+if [ -z "$controller" ] || [ -z "$scenario" ]; then
+    echo "auv-pil: error: --controller FILE and --scenario FILE are required" >&2
+    exit 2
+fi
+for f in "$controller" "$scenario"; do
+    [ -r "$f" ] || { echo "auv-pil: error: cannot read $f" >&2; exit 2; }
+done
+
+if [ -z "$inside" ]; then
+    mkdir -p "$out"
+    # re-run this script inside a new network namespace
+    set -- --inside --controller "$controller" --scenario "$scenario" --out "$out" \
+        --run-id "$runid" --target-args "$targs" --plant-args "$pargs"
+    [ -n "$lockstep" ] && set -- "$@" --lockstep
+    [ -n "$duration" ] && set -- "$@" --duration "$duration"
+    [ -z "$log" ] && set -- "$@" --no-log
+    if [ "$(id -u)" -eq 0 ]; then
+        exec unshare -n -- sh "$0" "$@"
+    else
+        exec unshare -rn -- sh "$0" "$@"
+    fi
+fi
+
+# --- inside the namespace: loopback only, multicast routed to lo
+ip link set lo up
+ip link set lo multicast on
+ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
+URL="udpm://239.255.76.67:7667?ttl=0"
+export LCM_DEFAULT_URL="$URL"
+echo "$$" >"$out/pil.pid" # lets 'make spy' join this namespace
+
+dur=
+[ -n "$duration" ] && dur="--duration $duration"
+logger_pid=
+if [ -n "$log" ] && command -v lcm-logger >/dev/null 2>&1; then
+    # In lockstep the logger is the slowest reader of ~15000 messages/s: a large receive
+    # buffer, and (where permitted) SCHED_FIFO below the target's priority so that the
+    # plant and the target cannot starve it on a two-core machine.
+    rtprio=
+    chrt -f 70 true 2>/dev/null && rtprio="chrt -f 70"
+    $rtprio lcm-logger -f -q --lcm-url="$URL&recv_buf_size=4194304" --flush-interval=50 "$out/run.lcmlog" \
+        >"$out/logger.log" 2>&1 &
+    logger_pid=$!
+fi
+# shellcheck disable=SC2086
+"$BIN/auv-target" --controller "$controller" --scenario "$scenario" --lcm-url "$URL" \
+    --run-id "$runid" --stats "$out/target-stats.json" $lockstep $targs \
+    >"$out/target.log" 2>&1 &
+target_pid=$!
+plant_rc=0
+label=$(sed -n 's/^name: *//p' "$controller" | head -n 1)
+# shellcheck disable=SC2086
+"$BIN/auv-plant" --scenario "$scenario" --lcm-url "$URL" --run-id "$runid" $lockstep $dur \
+    --out "$out/plant.csv" --metrics "$out/metrics.json" --label "${label:-pil}" $pargs \
+    >"$out/plant.log" 2>&1 ||
+    plant_rc=$?
+# the plant announced the end of the run; give the target a moment, then insist
+i=0
+while kill -0 "$target_pid" 2>/dev/null && [ $i -lt 50 ]; do
+    sleep 0.1
+    i=$((i + 1))
+done
+kill -TERM "$target_pid" 2>/dev/null || true
+target_rc=0
+wait "$target_pid" || target_rc=$?
+if [ -n "$logger_pid" ]; then
+    sleep 0.2 # let the logger's flush interval pass with the last messages
+    kill -INT "$logger_pid" 2>/dev/null || true
+    wait "$logger_pid" 2>/dev/null || true
+fi
+rm -f "$out/pil.pid"
+cat "$out/target.log" "$out/plant.log" >&2
+if [ "$plant_rc" -ne 0 ] || [ "$target_rc" -ne 0 ]; then
+    echo "auv-pil: failed (plant exit $plant_rc, target exit $target_rc); see $out/*.log" >&2
+    exit 1
+fi
+echo "auv-pil: done: $out/plant.csv, $out/metrics.json, $out/target-stats.json${logger_pid:+, $out/run.lcmlog}" >&2
