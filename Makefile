@@ -68,13 +68,14 @@ LIB_LCMT   := $(B)/lib/libauvlcmtypes.a
 LIBS       := $(LIB_TOOLS) $(LIB_CTRL) $(LIB_PLANT) $(LIB_MODEL) $(LIB_COMMON)
 TOOL_BINS  := auv-sim auv-design auv-fis auv-table4
 PIL_BINS   := auv-plant auv-target auv-log2csv
-BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/bench-plant \
-              $(B)/bin/auv-pil
+BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/auv-pil \
+              $(B)/bin/bench-plant $(B)/bin/bench-rtt $(B)/bin/bench-ctrl
 TEST_BIN   := $(B)/tests/run-tests
 
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm
 
-.PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check
+.PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
+        pil spy
 all: $(BINS) $(TEST_BIN) $(JAR)
 
 $(B)/obj/%.o: %.c | $(LCM_H)
@@ -132,6 +133,14 @@ $(B)/bin/auv-log2csv: $(call obj,tools/auv_log2csv.c) $(LIB_COMMON) $(LIB_LCMT)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS)
 
+$(B)/bin/bench-rtt: $(call obj,tools/bench_rtt.c) $(LIB_COMMON) $(LIB_LCMT)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS)
+
+$(B)/bin/bench-ctrl: $(call obj,tools/bench_ctrl.c) $(LIB_CTRL) $(LIB_MODEL) $(LIB_COMMON)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LAPACK_LIBS) $(YAML_LIBS) -lm
+
 $(B)/bin/auv-pil: tools/auv-pil.sh
 	@mkdir -p $(dir $@)
 	cp $< $@ && chmod 755 $@
@@ -169,7 +178,19 @@ bench:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory bench-run
 bench-run: $(BINS)
-	$(B)/bin/bench-plant
+	tools/bench.sh $(B)/bin
+
+# the paper's PIL test: test case 1, proposed SMC, target and plant as two processes over LCM
+# (PIL_MODE=--lockstep for the deterministic, as-fast-as-possible variant)
+PIL_MODE ?=
+pil:
+	@tools/deps.sh --if-missing
+	@$(MAKE) --no-print-directory $(BINS) $(JAR)
+	$(B)/bin/auv-pil --controller config/controller/smc-ga.yaml \
+	    --scenario config/scenario/test-case-1.yaml --out out/pil $(PIL_MODE)
+
+spy: $(JAR) $(BINS)
+	tools/spy.sh $(B)/bin
 
 deps:
 	tools/deps.sh

@@ -389,6 +389,9 @@ int main(int argc, char **argv)
         cs->elevator = held.elevator;
         if (k == n)
             break;
+        if (!quiet && !lockstep && k > 0 && k % (long)llround(10.0 / dt) == 0)
+            log_info("t = %.0f / %.0f s, %llu late, %llu missing", t, scn.duration,
+                     (unsigned long long)late, (unsigned long long)missing);
         if (plant_step(&plant, &held) != 0) {
             log_error("%s", plant.err);
             rc = 1;

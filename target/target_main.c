@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "auv_fin_cmd_t.h"
@@ -63,6 +64,7 @@ static struct {
     uint8_t cmd_buf[MSG_BUF], ref_buf[MSG_BUF], st_buf[MSG_BUF];
     int cmd_len;
     int64_t publish_errors;
+    long minflt, majflt; /* page faults during the loop (getrusage before and after it) */
 } g;
 
 static void on_state(const lcm_recv_buf_t *rb, const char *ch, void *user)
@@ -219,11 +221,12 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
             ",\n  \"stale_cycles\": %llu,\n  \"decode_errors\": %llu,\n"
             "  \"states_received\": %llu,\n  \"states_superseded\": %llu,\n"
             "  \"states_old\": %llu,\n  \"states_foreign\": %llu,\n"
-            "  \"publish_errors\": %lld,\n  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
+            "  \"publish_errors\": %lld,\n  \"page_faults_in_loop\": {\"minor\": %ld, "
+            "\"major\": %ld},\n  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
             (unsigned long long)g.cnt.stale_cycles, (unsigned long long)g.mb.decode_errors,
             (unsigned long long)g.mb.received, (unsigned long long)g.mb.superseded,
             (unsigned long long)g.mb.old, (unsigned long long)g.mb.foreign,
-            (long long)g.publish_errors, rt->fifo ? "true" : "false",
+            (long long)g.publish_errors, g.minflt, g.majflt, rt->fifo ? "true" : "false",
             rt->locked ? "true" : "false");
     if (fclose(f) != 0) {
         log_error("writing %s failed: %s", path, strerror(errno));
@@ -443,10 +446,15 @@ int main(int argc, char **argv)
                  rt.fifo ? "SCHED_FIFO" : "SCHED_OTHER", rt.locked ? ", memory locked" : "",
                  (long long)g.run_id);
 
+    struct rusage ru0, ru1;
+    getrusage(RUSAGE_SELF, &ru0);
     if (lockstep)
         loop_lockstep(fd, rt.fifo, rt.locked, max_s);
     else
         loop_periodic(fd, rt.fifo, rt.locked, max_s);
+    getrusage(RUSAGE_SELF, &ru1);
+    g.minflt = ru1.ru_minflt - ru0.ru_minflt;
+    g.majflt = ru1.ru_majflt - ru0.ru_majflt;
 
     publish_status(rt.fifo, rt.locked);
     int rc = 0;

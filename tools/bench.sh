@@ -1,0 +1,96 @@
+#!/bin/sh
+# make bench: speed and timing, each figure beside a baseline measured in the same run.
+#   1. plant integration (bench-plant)    2. one controller step (bench-ctrl)
+#   3. lockstep PIL throughput            4. target loop at 100 Hz and 1 kHz vs cyclictest -m
+#   5. round trip state -> command vs a bare LCM ping-pong of the same message sizes
+# Everything that uses LCM runs in a private network namespace with only loopback.
+set -eu
+BIN=${1:-build/bin}
+OUT=${BENCH_OUT:-out/bench}
+SECS=${BENCH_SECONDS:-30}
+PRIO=80
+mkdir -p "$OUT"
+NS="unshare -n"
+[ "$(id -u)" -eq 0 ] || NS="unshare -rn"
+URL="udpm://239.255.76.67:7667?ttl=0"
+cat >"$OUT/ns.sh" <<'EON'
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo 2>/dev/null
+exec "$@"
+EON
+
+echo "== 1. plant integration"
+"$BIN/bench-plant"
+echo
+echo "== 2. controller step"
+"$BIN/bench-ctrl"
+echo
+echo "== 3. lockstep PIL throughput (test case 1, 160 s, proposed SMC, no logger)"
+"$BIN/auv-pil" --controller config/controller/smc-ga.yaml \
+    --scenario config/scenario/test-case-1.yaml --lockstep --no-log --out "$OUT/lockstep" 2>&1 |
+    grep 'auv-plant:' | sed 's/^/  /'
+
+# cyclictest's histogram (-h) to p50 and p99 [us]
+cyc_pct() { # file
+    awk '/^[0-9]+ +[0-9]+/ { n[$1 + 0] = $2 + 0; tot += $2 }
+        /Max Latencies/ { max = $4 + 0 }
+        END { a = 0; p50 = p99 = -1
+              for (i = 0; i <= 20000; i++) { a += n[i]
+                  if (p50 < 0 && a >= 0.5 * tot) p50 = i
+                  if (p99 < 0 && a >= 0.99 * tot) p99 = i }
+              printf "%d %d %d", p50 + 1, p99 + 1, max }' "$1"
+}
+jget() { # file key sub  -> number
+    grep -o "\"$2\": {[^}]*}" "$1" | grep -o "\"$3\": [-0-9.enul]*" | awk '{print $2}'
+}
+
+echo
+echo "== 4. target loop under SCHED_FIFO $PRIO, ${SECS} s each, beside cyclictest -m -p $PRIO"
+for hz in 100 1000; do
+    per=$(awk "BEGIN{print 1.0/$hz}")
+    us=$(awk "BEGIN{print 1000000/$hz}")
+    loops=$((SECS * hz))
+    "$BIN/auv-pil" --controller config/controller/smc-ga.yaml \
+        --scenario config/scenario/test-case-1.yaml --duration "$SECS" --no-log \
+        --out "$OUT/rt-$hz" --target-args "--priority $PRIO --set plant.sample_period=$per" \
+        --plant-args "--set plant.sample_period=$per" 2>"$OUT/rt-$hz.err" ||
+        { echo "  auv-pil at $hz Hz failed:"; tail -3 "$OUT/rt-$hz.err"; exit 1; }
+    cyclictest -m -p "$PRIO" -i "$us" -l "$loops" -h 20000 -q >"$OUT/cyclictest-$hz.txt" 2>&1
+    set -- $(cyc_pct "$OUT/cyclictest-$hz.txt")
+    c50=$1 c99=$2 cmax=$3
+    f="$OUT/rt-$hz/target-stats.json"
+    t50=$(jget "$f" wake_latency_us p50)
+    t99=$(jget "$f" wake_latency_us p99)
+    tmax=$(jget "$f" wake_latency_us max)
+    k50=$(jget "$f" compute_us p50)
+    k99=$(jget "$f" compute_us p99)
+    kmax=$(jget "$f" compute_us max)
+    pf=$(grep -o '"minor": [0-9]*, "major": [0-9]*' "$f")
+    ovr=$(grep -o '"overruns": [0-9]*' "$f" | awk '{print $2}')
+    cyc=$(grep -o '"cycles": [0-9]*' "$f" | awk '{print $2}')
+    echo "  $hz Hz: target wake-up p50 $t50 p99 $t99 max $tmax us; cyclictest p50 $c50 p99 $c99 max $cmax us"
+    echo "         compute p50 $k50 p99 $k99 max $kmax us; $cyc cycles, $ovr overruns; page faults in the loop: $pf"
+    awk -v a="$t50" -v b="$c50" -v c="$t99" -v d="$c99" 'BEGIN {
+        printf "         goal p50 <= cyclictest p50 + 20 us: %s; p99 <= 1.5 x cyclictest p99 + 50 us: %s\n",
+            (a <= b + 20) ? "met" : "NOT met", (c <= 1.5 * d + 50) ? "met" : "NOT met" }'
+done
+
+echo
+echo "== 5. round trip state -> command on loopback (5000 each, after 50 warm-up)"
+$NS sh "$OUT/ns.sh" sh -c "
+    chrt -f $PRIO '$BIN/bench-rtt' pong --lcm-url '$URL' & pp=\$!
+    sleep 0.3
+    '$BIN/bench-rtt' ping --mode bare --lcm-url '$URL' >'$OUT/rtt-bare.txt'
+    kill \$pp
+    '$BIN/auv-target' --controller config/controller/smc-ga.yaml \
+        --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 9 --lockstep \
+        --priority $PRIO -q & tp=\$!
+    sleep 0.5
+    '$BIN/bench-rtt' ping --mode target --run-id 9 --lcm-url '$URL' >'$OUT/rtt-target.txt'
+    kill \$tp; wait \$tp 2>/dev/null || true"
+set -- $(cat "$OUT/rtt-bare.txt")
+b50=$2 b99=$3 bmax=$4
+set -- $(cat "$OUT/rtt-target.txt")
+p50=$2 p99=$3 pmax=$4
+echo "  bare LCM ping-pong:   p50 $b50 p99 $b99 max $bmax us"
+echo "  auv-target (lockstep): p50 $p50 p99 $p99 max $pmax us"
+awk -v a="$p50" -v b="$b50" 'BEGIN { printf "  ratio at p50: %.2f (goal <= 1.3): %s\n", a / b, (a <= 1.3 * b) ? "met" : "NOT met" }'
