@@ -39,7 +39,7 @@ PLANT_SRC  := plant/integrator.c plant/plant.c
 # controllers, their design, the reference generator: no CVODE, no LCM, no clock
 CTRL_SRC   := target/ctrl.c target/ctrl_cfg.c target/ctrl_pid.c target/ctrl_fpdc.c \
               target/ctrl_smc.c target/design.c target/reference.c
-TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c
+TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c tools/ga.c tools/ctrl_yaml.c
 # the target's real-time support and LCM side (no CVODE)
 RT_SRC     := target/rt.c target/link.c
 
@@ -54,7 +54,7 @@ JAR        := $(B)/java/auv_lcmtypes.jar
 TEST_SRC   := tests/run_tests.c tests/test_cfg.c tests/test_model.c tests/test_integrator.c \
               tests/test_disturbance.c tests/test_plant.c tests/test_rng.c tests/test_smc.c \
               tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c \
-              tests/test_link.c
+              tests/test_link.c tests/test_ga.c
 
 obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
 
@@ -66,13 +66,13 @@ LIB_TOOLS  := $(B)/lib/libauvtools.a
 LIB_RT     := $(B)/lib/libauvrt.a
 LIB_LCMT   := $(B)/lib/libauvlcmtypes.a
 LIBS       := $(LIB_TOOLS) $(LIB_CTRL) $(LIB_PLANT) $(LIB_MODEL) $(LIB_COMMON)
-TOOL_BINS  := auv-sim auv-design auv-fis auv-table4
+TOOL_BINS  := auv-sim auv-design auv-fis auv-table4 auv-ga
 PIL_BINS   := auv-plant auv-target auv-log2csv
 BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/auv-pil \
               $(B)/bin/bench-plant $(B)/bin/bench-rtt $(B)/bin/bench-ctrl
 TEST_BIN   := $(B)/tests/run-tests
 
-PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm
+PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthread
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
         pil spy

@@ -103,6 +103,35 @@ grep -q "^| Chattering phenomenon | Eliminated: TV" "$T/t4/table4.md" && ok || b
 expect_rc 2 "auv-table4 unknown controller" "$BIN/auv-table4" --controllers pid,lqr --out "$T/t5"
 one_line_err "auv-table4 unknown controller" "lqr.yaml:0:0: controller: cannot open"
 
+# auv-ga: the same seed gives the same files whatever --jobs
+GA="$BIN/auv-ga --set ga.population=10 --set ga.generations=3 --duration 20 -q"
+expect_rc 0 "auv-ga --jobs 1" $GA --plane both --jobs 1 --out "$T/ga1.yaml" --history "$T/h1.csv"
+expect_rc 0 "auv-ga --jobs 2" $GA --plane both --jobs 2 --out "$T/ga2.yaml" --history "$T/h2.csv"
+cmp -s "$T/ga1.yaml" "$T/ga2.yaml" && cmp -s "$T/h1.csv" "$T/h2.csv" && ok ||
+    bad "auv-ga: --jobs 1 and --jobs 2 differ"
+grep -q '^    tuned_by: auv-ga$' "$T/ga1.yaml" && grep -q '^    seed: 1$' "$T/ga1.yaml" && ok ||
+    bad "auv-ga output lacks its provenance"
+head -1 "$T/h1.csv" | grep -q '^plane,generation,best,mean,eta,phi$' && ok || bad "history header"
+[ "$(grep -c '^heading,' "$T/h1.csv")" -eq 4 ] && [ "$(grep -c '^depth,' "$T/h1.csv")" -eq 4 ] &&
+    ok || bad "history: $(wc -l <"$T/h1.csv") lines"
+expect_rc 0 "tuned file runs" "$SIM" --controller "$T/ga1.yaml" \
+    --scenario config/scenario/test-case-1.yaml --duration 5 -q --out /dev/null
+expect_rc 0 "auv-ga --seed" $GA --plane heading --seed 5 --out "$T/ga5.yaml"
+cmp -s "$T/ga1.yaml" "$T/ga5.yaml" && bad "another seed gave the same file" || ok
+expect_rc 0 "auv-ga --evaluate" $GA --plane depth --evaluate 0.5 0.2
+awk '{exit !($1 > 0)}' "$T/out" && ok || bad "--evaluate printed '$(cat "$T/out")'"
+expect_rc 0 "auv-ga --grid" $GA --plane heading --grid 3 --out "$T/grid.csv"
+[ "$(wc -l <"$T/grid.csv")" -eq 10 ] && head -1 "$T/grid.csv" | grep -q '^eta,phi,J$' && ok ||
+    bad "grid CSV"
+expect_rc 2 "auv-ga no plane" "$BIN/auv-ga"
+expect_rc 2 "auv-ga both with --evaluate" "$BIN/auv-ga" --plane both --evaluate 1 1
+expect_rc 2 "auv-ga --grid without --out" "$BIN/auv-ga" --plane heading --grid 4
+expect_rc 2 "auv-ga pid file" "$BIN/auv-ga" --plane heading --controller config/controller/pid.yaml
+one_line_err "auv-ga pid file" "the GA tunes an SMC"
+expect_rc 2 "auv-ga bad range" "$BIN/auv-ga" --plane heading --set ga.depth.eta_max=0.0005
+one_line_err "auv-ga bad range" "ga.depth.eta_max: the upper end must exceed the lower end"
+expect_rc 0 "auv-ga --help" "$BIN/auv-ga" --help
+
 # SIGTERM: exit 130, every row written is whole, the last one is the last sample reached
 "$SIM" --open-loop zigzag --integrator rk4 --duration 86400 --out "$T/long.csv" 2>"$T/err" &
 pid=$!

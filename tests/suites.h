@@ -20,5 +20,6 @@ Suite *pid_suite(void);
 Suite *reference_suite(void);
 Suite *closedloop_suite(void);
 Suite *link_suite(void);
+Suite *ga_suite(void);
 
 #endif

@@ -172,7 +172,8 @@ static void usage(FILE *f)
           "                  [--vehicle FILE] [--plant FILE] [--speed FILE] [--duration S]\n"
           "                  [--set DOC.KEY=VALUE ...]\n"
           "\n"
-          "Runs each controller (config/controller/NAME.yaml; default pid,smc,smc-ga,fpdc) on\n"
+          "Runs each controller (config/controller/NAME.yaml, or a path to a controller file;\n"
+          "default pid,smc,smc-ga,fpdc) on\n"
           "each scenario (config/scenario/NAME.yaml; default test-case-1,test-case-2) and\n"
           "writes DIR/NAME-SCENARIO.csv and .json and DIR/table4.md (default out/table4).\n"
           "--duration shortens every scenario (for quick checks).\n",
@@ -280,16 +281,20 @@ int main(int argc, char **argv)
     }
     for (int i = 0; i < nc; i++) {
         char rel[128], path[512];
+        /* a name (config/controller/NAME.yaml) or a path to a controller file */
+        const int is_path = strchr(cn[i], '/') != NULL || strstr(cn[i], ".yaml") != NULL;
+        const char *base = strrchr(cn[i], '/') ? strrchr(cn[i], '/') + 1 : cn[i];
+        const char *dot = strstr(base, ".yaml");
+        snprintf(cols[i].key, sizeof cols[i].key, "%.*s", dot ? (int)(dot - base) : 63, base);
         snprintf(rel, sizeof rel, "controller/%s.yaml", cn[i]);
-        snprintf(cols[i].key, sizeof cols[i].key, "%s", cn[i]);
-        if (cfg_load_file(paths_config(rel, path, sizeof path), "controller", &ctrl_schema,
-                          &cols[i].cfg, &ovr, &err) != 0) {
+        if (cfg_load_file(is_path ? cn[i] : paths_config(rel, path, sizeof path), "controller",
+                          &ctrl_schema, &cols[i].cfg, &ovr, &err) != 0) {
             log_error("%s", err.msg);
             return 2;
         }
         cols[i].paper = NULL;
         for (int k = 0; k < MAXC; k++)
-            if (strcmp(paper[k].key, cn[i]) == 0)
+            if (strcmp(paper[k].key, cols[i].key) == 0)
                 cols[i].paper = &paper[k];
     }
     for (int j = 0; j < ns; j++) {
@@ -321,9 +326,14 @@ int main(int argc, char **argv)
     int run = 0;
     for (int j = 0; j < ns; j++)
         for (int i = 0; i < nc && !g_stop; i++) {
-            char csvp[600], jsp[600], e[1024];
-            snprintf(csvp, sizeof csvp, "%s/%s-%s.csv", outdir, cn[i], sn[j]);
-            snprintf(jsp, sizeof jsp, "%s/%s-%s.json", outdir, cn[i], sn[j]);
+            char csvp[1024], jsp[1024], e[1024];
+            if (snprintf(csvp, sizeof csvp, "%s/%s-%s.csv", outdir, cols[i].key, sn[j]) >=
+                    (int)sizeof csvp ||
+                snprintf(jsp, sizeof jsp, "%s/%s-%s.json", outdir, cols[i].key, sn[j]) >=
+                    (int)sizeof jsp) {
+                log_error("--out: the folder name is too long");
+                return 2;
+            }
             fprintf(stderr, "auv-table4: [%d/%d] %s on %s -> %s\n", ++run, nc * ns,
                     cols[i].cfg.name, scn[j].name, csvp);
             FILE *f = fopen(csvp, "w");

@@ -26,18 +26,22 @@ static void csv_row(FILE *f, const plant_sample_t *s, const ctrl_ref_t *r, const
 int closedloop_run(const cl_setup_t *su, FILE *csv, cl_trace_t *trace,
                    volatile const sig_atomic_t *stop, char *err, size_t errsz)
 {
-    static ctrl_t ctrl; /* controllers live in static storage, as on the target */
+    /* on the heap, not static: the GA runs several closed loops at once, in threads */
     plant_t *plant = malloc(sizeof *plant);
+    ctrl_t *cp = malloc(sizeof *cp);
     int rc = 0;
     if (trace != NULL)
         memset(trace, 0, sizeof *trace);
-    if (plant == NULL) {
+    if (plant == NULL || cp == NULL) {
         snprintf(err, errsz, "closedloop: out of memory");
+        free(plant);
+        free(cp);
         return -1;
     }
-    if (ctrl_init(&ctrl, su->controller, su->speed, su->vehicle) != 0) {
+    if (ctrl_init(cp, su->controller, su->speed, su->vehicle) != 0) {
         snprintf(err, errsz, "closedloop: designing controller '%s' failed", su->controller->name);
         free(plant);
+        free(cp);
         return -1;
     }
     double x0[MODEL_NX];
@@ -45,6 +49,7 @@ int closedloop_run(const cl_setup_t *su, FILE *csv, cl_trace_t *trace,
     if (plant_init(plant, su->vehicle, su->settings, &su->scenario->plant, 0.0, x0) != 0) {
         snprintf(err, errsz, "closedloop: plant_init failed");
         free(plant);
+        free(cp);
         return -1;
     }
     const double dt = su->settings->sample_period;
@@ -59,11 +64,12 @@ int closedloop_run(const cl_setup_t *su, FILE *csv, cl_trace_t *trace,
             snprintf(err, errsz, "closedloop: out of memory for %ld samples", n + 1);
             plant_free(plant);
             free(plant);
+            free(cp);
             return -1;
         }
     }
     if (csv != NULL)
-        csv_header(csv, &ctrl);
+        csv_header(csv, cp);
     double y[MODEL_NX];
     ctrl_ref_t r;
     ctrl_out_t o;
@@ -72,13 +78,13 @@ int closedloop_run(const cl_setup_t *su, FILE *csv, cl_trace_t *trace,
         const double t = plant->t;
         plant_measure(plant, y);
         refgen_step(&ref, t, dt, &r);
-        ctrl_step(&ctrl, &r, y, dt, &o);
+        ctrl_step(cp, &r, y, dt, &o);
         const fin_cmd_t cmd = {o.rudder, o.elevator, o.thrust};
         plant->cmd = cmd;
         plant_sample(plant, &smp);
         smp.cmd = cmd;
         if (csv != NULL)
-            csv_row(csv, &smp, &r, &o, &ctrl);
+            csv_row(csv, &smp, &r, &o, cp);
         if (trace != NULL) {
             cl_sample_t *c = &trace->s[trace->n++];
             c->t = t;
@@ -93,8 +99,8 @@ int closedloop_run(const cl_setup_t *su, FILE *csv, cl_trace_t *trace,
             c->rudder = o.rudder;
             c->elevator = o.elevator;
             c->flags = o.flags;
-            c->sigma_heading = ctrl.ops == &ctrl_smc_ops ? o.internal[0] : 0.0;
-            c->sigma_depth = ctrl.ops == &ctrl_smc_ops ? o.internal[1] : 0.0;
+            c->sigma_heading = cp->ops == &ctrl_smc_ops ? o.internal[0] : 0.0;
+            c->sigma_depth = cp->ops == &ctrl_smc_ops ? o.internal[1] : 0.0;
         }
         if (k == n)
             break;
@@ -110,6 +116,7 @@ int closedloop_run(const cl_setup_t *su, FILE *csv, cl_trace_t *trace,
     }
     plant_free(plant);
     free(plant);
+    free(cp);
     return rc;
 }
 

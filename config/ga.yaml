@@ -1,0 +1,25 @@
+# auv-ga: tuning the proposed SMC's switching gain eta and boundary layer phi per plane
+# (seed 3.1, Algorithm 1). Defaults are the paper's numbers where it gives them.
+population: 50              # chromosomes
+genes: 8                    # bits per parameter: 16 genes, 8 for eta and 8 for phi (Fig. 6)
+p_crossover: 0.75           # single-point crossover
+p_mutation: 0.01            # per bit
+generations: 30             # limit (the paper does not give one; Fig. 7 converges in ~20)
+stall: 8                    # stop after this many generations without improvement
+seed: 1
+heading:                    # sigma in rad: eta in deg/s, phi in deg at the edge
+  eta_min_deg_s: 0.1
+  eta_max_deg_s: 90
+  phi_min_deg: 0.1
+  phi_max_deg: 30
+depth:                      # sigma in m
+  eta_min: 0.001            # m/s
+  eta_max: 1.0              # m/s
+  phi_min: 0.005            # m
+  phi_max: 2.0              # m
+training:                   # the closed-loop runs each fitness comes from (Algorithm 1, line 1)
+  - {scenario: scenario/test-case-1.yaml}   # relative to the config folder
+robust: mean                # with several scenarios: mean or worst of their J
+chatter_weight: 0           # beyond the paper: J += weight * total variation of the fin [rad]
+fitness_integrator: rk4     # rk4 (fast, the sample rate) or plant (config/plant.yaml as is);
+                            # auv-ga reports the tuned pair re-evaluated with the plant's own
