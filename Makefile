@@ -66,7 +66,7 @@ LIB_TOOLS  := $(B)/lib/libauvtools.a
 LIB_RT     := $(B)/lib/libauvrt.a
 LIB_LCMT   := $(B)/lib/libauvlcmtypes.a
 LIBS       := $(LIB_TOOLS) $(LIB_CTRL) $(LIB_PLANT) $(LIB_MODEL) $(LIB_COMMON)
-TOOL_BINS  := auv-sim auv-design auv-fis auv-table4 auv-ga
+TOOL_BINS  := auv-sim auv-design auv-fis auv-table4 auv-ga auv-report
 PIL_BINS   := auv-plant auv-target auv-log2csv
 BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/auv-pil \
               $(B)/bin/bench-plant $(B)/bin/bench-rtt $(B)/bin/bench-ctrl
@@ -167,6 +167,7 @@ check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so
 	cd tests && ../$(TEST_BIN)
 	tests/cli_test.sh $(B)/bin
 	tests/pil_test.sh $(B)/bin
+	tests/demo_test.sh $(B)/bin
 
 demo:
 	@tools/deps.sh --if-missing

@@ -235,6 +235,28 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
     return 0;
 }
 
+/* The non-empty bins of both histograms: us,wake,compute (counts). */
+static int write_hist(const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (f == NULL) {
+        log_error("cannot write %s: %s", path, strerror(errno));
+        return -1;
+    }
+    fputs("us,wake,compute\n", f);
+    for (int i = 0; i < RT_HIST_BINS; i++)
+        if (g.wake.bin[i] || g.compute.bin[i])
+            fprintf(f, "%d,%u,%u\n", i, g.wake.bin[i], g.compute.bin[i]);
+    if (g.wake.overflow || g.compute.overflow)
+        fprintf(f, "%d,%llu,%llu\n", RT_HIST_BINS, (unsigned long long)g.wake.overflow,
+                (unsigned long long)g.compute.overflow);
+    if (fclose(f) != 0) {
+        log_error("writing %s failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
 static void usage(FILE *f)
 {
     fputs("Usage: auv-target --controller FILE --scenario FILE [options]\n"
@@ -259,6 +281,7 @@ static void usage(FILE *f)
           "                      (default: one warning, then carry on)\n"
           "  --duration S        stop after S seconds of wall time\n"
           "  --stats FILE.json   write loop statistics on exit\n"
+          "  --hist FILE.csv     write the wake-up and compute histograms (1 us bins) on exit\n"
           "  --set DOC.KEY=VALUE override a config value (controller, scenario, vehicle,\n"
           "                      plant, speed, disturbance)\n"
           "  -q, --quiet         no summary\n"
@@ -288,10 +311,11 @@ int main(int argc, char **argv)
                                          {"quiet", no_argument, NULL, 'q'},
                                          {"help", no_argument, NULL, 'h'},
                                          {"version", no_argument, NULL, 'V'},
+                                         {"hist", required_argument, NULL, 'H'},
                                          {NULL, 0, NULL, 0}};
     static cfg_overrides_t ovr;
     const char *cfile = NULL, *sfile = NULL, *vfile = NULL, *pfile = NULL, *spfile = NULL;
-    const char *url = NULL, *stats = NULL;
+    const char *url = NULL, *stats = NULL, *hist = NULL;
     char vb[512], pb[512], sb[512];
     int lockstep = 0, quiet = 0, c;
     double max_s = 0.0;
@@ -356,6 +380,9 @@ int main(int argc, char **argv)
             break;
         case 'o':
             stats = optarg;
+            break;
+        case 'H':
+            hist = optarg;
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
@@ -459,6 +486,8 @@ int main(int argc, char **argv)
     publish_status(rt.fifo, rt.locked);
     int rc = 0;
     if (stats != NULL && write_stats(stats, lockstep ? "lockstep" : "periodic", &rt) != 0)
+        rc = 1;
+    if (hist != NULL && write_hist(hist) != 0)
         rc = 1;
     if (!quiet)
         log_info("%s: %llu cycles, %llu overruns, %llu stale, wake-up p99 %.0f us, compute max "

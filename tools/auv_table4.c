@@ -155,8 +155,11 @@ static void cell(FILE *f, int row, const metrics_t *m)
         fprintf(f, "max %.1f, rms %.1f deg", R2D * m->elevator.max_abs, R2D * m->elevator.rms);
         break;
     case ROW_TRACKING:
-        fprintf(f, "IAE %.0f deg s / %.1f m s, rise %.1f s", R2D * m->heading.iae, m->depth.iae,
-                rise(m));
+        fprintf(f, "IAE %.0f deg s / %.1f m s, ", R2D * m->heading.iae, m->depth.iae);
+        if (isfinite(rise(m)))
+            fprintf(f, "rise %.1f s", rise(m));
+        else
+            fputs("rise n/a", f); /* no step reached 90 % within the run */
         break;
     default:
         if (isfinite(overshoot(m)))
@@ -176,7 +179,8 @@ static void usage(FILE *f)
           "default pid,smc,smc-ga,fpdc) on\n"
           "each scenario (config/scenario/NAME.yaml; default test-case-1,test-case-2) and\n"
           "writes DIR/NAME-SCENARIO.csv and .json and DIR/table4.md (default out/table4).\n"
-          "--duration shortens every scenario (for quick checks).\n",
+          "--duration shortens every scenario (for quick checks). --from DIR runs nothing and\n"
+          "builds the table from DIR/CONTROLLER-SCENARIO/metrics.json (auv-pil outputs).\n",
           f);
 }
 
@@ -201,10 +205,12 @@ int main(int argc, char **argv)
                                          {"set", required_argument, NULL, 's'},
                                          {"help", no_argument, NULL, 'h'},
                                          {"version", no_argument, NULL, 'V'},
+                                         {"from", required_argument, NULL, 'F'},
                                          {NULL, 0, NULL, 0}};
     static cfg_overrides_t ovr;
     char clist[256] = "pid,smc,smc-ga,fpdc", slist[256] = "test-case-1,test-case-2";
     const char *outdir = "out/table4", *vfile = NULL, *pfile = NULL, *sfile = NULL;
+    const char *from = NULL;
     double duration = 0.0;
     char vb[512], pb[512], sb[512];
     cfg_error_t err;
@@ -221,6 +227,9 @@ int main(int argc, char **argv)
             break;
         case 'o':
             outdir = optarg;
+            break;
+        case 'F':
+            from = optarg;
             break;
         case 'v':
             vfile = optarg;
@@ -324,7 +333,17 @@ int main(int argc, char **argv)
 
     static metrics_t met[MAXS][MAXC];
     int run = 0;
-    for (int j = 0; j < ns; j++)
+    for (int j = 0; j < ns && from != NULL; j++)
+        for (int i = 0; i < nc; i++) {
+            char jp[1024], why[1200];
+            if (snprintf(jp, sizeof jp, "%s/%s-%s/metrics.json", from, cols[i].key, sn[j]) >=
+                    (int)sizeof jp ||
+                metrics_read_json(jp, &met[j][i], why, sizeof why) != 0) {
+                log_error("%s", why);
+                return 2;
+            }
+        }
+    for (int j = 0; j < ns && from == NULL; j++)
         for (int i = 0; i < nc && !g_stop; i++) {
             char csvp[1024], jsp[1024], e[1024];
             if (snprintf(csvp, sizeof csvp, "%s/%s-%s.csv", outdir, cols[i].key, sn[j]) >=

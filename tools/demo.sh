@@ -1,39 +1,88 @@
 #!/bin/sh
-# make demo: the seed's open-loop tests (Fig. 2); the GA tuning of the proposed SMC (Fig. 7);
-# test cases 1 and 2 for the four controllers with Table IV measured and a plot of every run.
+# make demo: the seed paper's whole evaluation, through PIL, and a report.
+#   open-loop tests (Fig. 2); GA tuning of the proposed SMC (Fig. 7); test cases 1 and 2 for
+#   the four controllers and robustness scenarios 1 and 2 for the proposed SMC, each through
+#   PIL (plant and target as two processes over LCM, lockstep); Table IV from those runs; a
+#   real-time PIL segment (SCHED_FIFO, 100 Hz, wall clock); out/demo/report.{md,html}.
+# A step whose outputs are newer than its inputs (binaries, config, plot scripts) is reused.
+# Shorter runs for tests: DEMO_DURATION (s per PIL run), DEMO_RT_SECONDS, DEMO_GA_ARGS.
 # Usage: tools/demo.sh BINDIR OUTDIR
 set -eu
 BIN=${1:-build/bin}
 OUT=${2:-out/demo}
-mkdir -p "$OUT/ga"
-N=8
+DUR=${DEMO_DURATION:-}
+RTS=${DEMO_RT_SECONDS:-30}
+GA_ARGS=${DEMO_GA_ARGS:-}
+mkdir -p "$OUT/ga" "$OUT/pil" "$OUT/rt"
+INPUTS=$(find "$BIN" config tools -type f \( -perm -u+x -o -name '*.yaml' -o -name '*.gp' \) 2>/dev/null)
+# stale OUTPUT: true when OUTPUT is missing or older than any input
+stale() {
+    [ -e "$1" ] || return 0
+    for f in $INPUTS; do [ "$f" -nt "$1" ] && return 0; done
+    return 1
+}
+N=6
 step=0
-for k in direct zigzag turning; do
-    step=$((step + 1))
-    echo "demo [$step/$N] open-loop $k maneuver -> $OUT/openloop-$k.csv"
-    "$BIN/auv-sim" --open-loop "$k" --out "$OUT/openloop-$k.csv"
+t0=$(date +%s)
+say() { step=$((step + 1)); echo "demo [$step/$N] $* ($(($(date +%s) - t0)) s)"; }
+dur=
+[ -n "$DUR" ] && dur="--duration $DUR"
+
+say "open-loop maneuvers (Fig. 2) -> $OUT/openloop.png"
+if stale "$OUT/openloop.png"; then
+    for k in direct zigzag turning; do
+        "$BIN/auv-sim" --open-loop "$k" $dur -q --out "$OUT/openloop-$k.csv"
+    done
+    gnuplot -e "dir='$OUT'; out='$OUT/openloop.png'" tools/plot_openloop.gp
+else echo "  up to date"; fi
+
+say "GA tuning of the proposed SMC, both planes (Fig. 7) -> $OUT/ga/smc-ga.yaml"
+if stale "$OUT/ga/convergence.png"; then
+    # shellcheck disable=SC2086
+    "$BIN/auv-ga" --plane both --out "$OUT/ga/smc-ga.yaml" --history "$OUT/ga/history.csv" $GA_ARGS
+    gnuplot -e "in='$OUT/ga/history.csv'; out='$OUT/ga/convergence.png'" tools/plot_ga.gp
+else echo "  up to date"; fi
+
+say "PIL (lockstep): test cases 1 and 2 x four controllers, scenarios 1 and 2 -> $OUT/pil/"
+runs=
+for s in test-case-1 test-case-2; do
+    for c in pid smc smc-ga fpdc; do runs="$runs $c:$s"; done
 done
-step=$((step + 1))
-echo "demo [$step/$N] plotting the open-loop tests -> $OUT/openloop.png"
-gnuplot -e "dir='$OUT'; out='$OUT/openloop.png'" tools/plot_openloop.gp
-step=$((step + 1))
-echo "demo [$step/$N] GA tuning of the proposed SMC, both planes -> $OUT/ga/smc-ga.yaml"
-"$BIN/auv-ga" --plane both --out "$OUT/ga/smc-ga.yaml" --history "$OUT/ga/history.csv"
-step=$((step + 1))
-echo "demo [$step/$N] plotting the GA's convergence (Fig. 7) -> $OUT/ga/convergence.png"
-gnuplot -e "in='$OUT/ga/history.csv'; out='$OUT/ga/convergence.png'" tools/plot_ga.gp
-step=$((step + 1))
-echo "demo [$step/$N] test cases 1 and 2, four controllers (Table IV) -> $OUT/table4/"
-"$BIN/auv-table4" --controllers "pid,smc,$OUT/ga/smc-ga.yaml,fpdc" --out "$OUT/table4"
-step=$((step + 1))
-echo "demo [$step/$N] plotting each run -> $OUT/table4/*.png"
-for csv in "$OUT"/table4/*.csv; do
-    base=${csv%.csv}
-    name=$(basename "$base")
-    gnuplot -e "in='$csv'; out='$base.png'; title='$name'" tools/plot_run.gp
+runs="$runs smc-ga:scenario-1 smc-ga:scenario-2"
+n=0
+for r in $runs; do
+    n=$((n + 1))
+    c=${r%%:*} s=${r#*:}
+    cf=config/controller/$c.yaml
+    [ "$c" = smc-ga ] && cf=$OUT/ga/smc-ga.yaml
+    d=$OUT/pil/$c-$s
+    if stale "$d.png" || [ "$cf" -nt "$d.png" ]; then
+        echo "  [$n/10] $c on $s"
+        "$BIN/auv-pil" --controller "$cf" --scenario "config/scenario/$s.yaml" --lockstep $dur \
+            --out "$d" 2>"$d.log" || { echo "demo: PIL run $c on $s failed:"; tail -5 "$d.log"; exit 1; }
+        gnuplot -e "in='$d/plant.csv'; out='$d.png'; title='$c on $s (PIL, lockstep)'" tools/plot_run.gp
+    else echo "  [$n/10] $c on $s: up to date"; fi
 done
-echo "demo: done."
-echo "  open-loop tests: $OUT/openloop.png"
-echo "  GA tuning:       $OUT/ga/smc-ga.yaml, $OUT/ga/convergence.png"
-echo "  Table IV:        $OUT/table4/table4.md"
-echo "  runs:            $OUT/table4/CONTROLLER-SCENARIO.{csv,json,png}"
+
+say "Table IV from the PIL runs -> $OUT/pil/table4.md"
+"$BIN/auv-table4" --from "$OUT/pil" --controllers pid,smc,smc-ga,fpdc --out "$OUT/pil" 2>&1 |
+    tail -1 | sed 's/^/  /'
+
+say "real-time PIL segment: SCHED_FIFO, 100 Hz, wall clock, ${RTS} s of test case 1 -> $OUT/rt/"
+if stale "$OUT/rt/latency.png" || [ "$OUT/ga/smc-ga.yaml" -nt "$OUT/rt/latency.png" ]; then
+    "$BIN/auv-pil" --controller "$OUT/ga/smc-ga.yaml" --scenario config/scenario/test-case-1.yaml \
+        --duration "$RTS" --out "$OUT/rt" --target-args "--priority 80 --hist $OUT/rt/hist.csv" \
+        2>"$OUT/rt/pil.log" || { echo "demo: real-time PIL failed:"; tail -5 "$OUT/rt/pil.log"; exit 1; }
+    "$BIN/auv-log2csv" "$OUT/rt/run.lcmlog" --out "$OUT/rt/log.csv" 2>/dev/null
+    sort -t, -k22 -n "$OUT/rt/log.csv" | awk -F, '$22 ~ /^[0-9]/ { v[n++] = $22 }
+        END { printf "{\"rtt_p50_us\": %s, \"rtt_p99_us\": %s, \"rtt_max_us\": %s, \"n\": %d}\n",
+              v[int(0.5 * n)], v[int(0.99 * n)], v[n - 1], n }' >"$OUT/rt/rtt.json"
+    gnuplot -e "hist='$OUT/rt/hist.csv'; log='$OUT/rt/log.csv'; out='$OUT/rt/latency.png'" tools/plot_rt.gp
+    grep 'auv-target: \(warning\|.*run ended\)' "$OUT/rt/pil.log" | sed 's/^/  /' || true
+else echo "  up to date"; fi
+
+say "report -> $OUT/report.md, $OUT/report.html"
+"$BIN/auv-report" --dir "$OUT" --commit "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)" |
+    sed 's/^/  /'
+echo "demo: done in $(($(date +%s) - t0)) s. Open $OUT/report.html in a browser (self-contained),"
+echo "      or read $OUT/report.md; Table IV: $OUT/pil/table4.md."

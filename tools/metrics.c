@@ -1,6 +1,8 @@
 #include "metrics.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static double wrap(double a)
@@ -180,4 +182,81 @@ int metrics_write_json(FILE *f, const metrics_t *m, const char *controller, cons
     num(f, "J_vertical", m->J_vertical, 0);
     fputs("\n}\n", f);
     return ferror(f) ? -1 : 0;
+}
+
+/* Our own format, read back: the value of "key" inside the object of "channel" (or at the top
+ * level when channel is NULL). */
+static int getnum(const char *txt, const char *channel, const char *key, double *v)
+{
+    const char *p = txt;
+    char pat[64];
+    if (channel != NULL) {
+        snprintf(pat, sizeof pat, "\"%s\": {", channel);
+        p = strstr(txt, pat);
+        if (p == NULL)
+            return -1;
+    }
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *q = strstr(p, pat);
+    const char *end = channel != NULL ? strchr(p, '}') : NULL;
+    if (q == NULL || (end != NULL && q > end))
+        return -1;
+    q += strlen(pat);
+    if (strncmp(q, "null", 4) == 0) {
+        *v = NAN;
+        return 0;
+    }
+    char *e = NULL;
+    *v = strtod(q, &e);
+    return e == q ? -1 : 0;
+}
+
+int metrics_read_json(const char *path, metrics_t *m, char *why, size_t n)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(why, n, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    static char txt[65536];
+    const size_t len = fread(txt, 1, sizeof txt - 1, f);
+    fclose(f);
+    txt[len] = '\0';
+    memset(m, 0, sizeof *m);
+    const struct {
+        const char *ch, *key;
+        double *v;
+    } f2[] = {
+        {"heading", "ise", &m->heading.ise},
+        {"heading", "iae", &m->heading.iae},
+        {"heading", "overshoot_pct", &m->heading.overshoot_pct},
+        {"heading", "rise_time_s", &m->heading.rise_time_s},
+        {"heading", "settling_time_s", &m->heading.settling_time_s},
+        {"heading", "steady_state_error", &m->heading.steady_state_error},
+        {"depth", "ise", &m->depth.ise},
+        {"depth", "iae", &m->depth.iae},
+        {"depth", "overshoot_pct", &m->depth.overshoot_pct},
+        {"depth", "rise_time_s", &m->depth.rise_time_s},
+        {"depth", "settling_time_s", &m->depth.settling_time_s},
+        {"depth", "steady_state_error", &m->depth.steady_state_error},
+        {"rudder", "max_abs", &m->rudder.max_abs},
+        {"rudder", "rms", &m->rudder.rms},
+        {"rudder", "effort", &m->rudder.effort},
+        {"rudder", "tv_per_s", &m->rudder.tv_per_s},
+        {"rudder", "sign_changes_per_s", &m->rudder.sign_changes_per_s},
+        {"elevator", "max_abs", &m->elevator.max_abs},
+        {"elevator", "rms", &m->elevator.rms},
+        {"elevator", "effort", &m->elevator.effort},
+        {"elevator", "tv_per_s", &m->elevator.tv_per_s},
+        {"elevator", "sign_changes_per_s", &m->elevator.sign_changes_per_s},
+        {NULL, "J_horizontal", &m->J_horizontal},
+        {NULL, "J_vertical", &m->J_vertical},
+    };
+    for (size_t i = 0; i < sizeof f2 / sizeof f2[0]; i++)
+        if (getnum(txt, f2[i].ch, f2[i].key, f2[i].v) != 0) {
+            snprintf(why, n, "%s: no %s%s%s in the metrics", path, f2[i].ch ? f2[i].ch : "",
+                     f2[i].ch ? "." : "", f2[i].key);
+            return -1;
+        }
+    return 0;
 }

@@ -46,6 +46,12 @@ typedef struct {
 } metrics_t;
 
 void metrics_compute(const cl_trace_t *tr, const scenario_t *s, double dt, metrics_t *m);
+/**
+ * Reads back a file written by metrics_write_json (null as NaN).
+ * @return 0, or -1 with `why` set (file, or the member that is missing).
+ */
+int metrics_read_json(const char *path, metrics_t *m, char *why, size_t n);
+
 /** Writes the metrics as one JSON object (NaN as null). 0, or -1 on a write error. */
 int metrics_write_json(FILE *f, const metrics_t *m, const char *controller, const char *scenario);
 

@@ -1,0 +1,64 @@
+#!/bin/sh
+# End to end: the make demo pipeline on short runs. Every figure and table is produced, every
+# number in the report is finite, the HTML is self-contained, and the report's Table IV
+# equals the metrics JSON of the PIL runs it came from.
+# Usage: tests/demo_test.sh BINDIR   (from the top of the checkout)
+set -u
+BIN=${1:-build/bin}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+DEMO_DURATION=15 DEMO_RT_SECONDS=3 \
+    DEMO_GA_ARGS="--set ga.population=8 --set ga.generations=2 --duration 15 -q" \
+    tools/demo.sh "$BIN" "$T/demo" >"$T/out.txt" 2>&1 && ok || bad "demo pipeline: $(tail -5 "$T/out.txt")"
+D=$T/demo
+for f in report.md report.html openloop.png ga/convergence.png ga/smc-ga.yaml ga/history.csv \
+    pil/table4.md rt/latency.png rt/target-stats.json rt/rtt.json; do
+    [ -s "$D/$f" ] && ok || bad "missing $f"
+done
+for s in test-case-1 test-case-2; do
+    for c in pid smc smc-ga fpdc; do
+        [ -s "$D/pil/$c-$s.png" ] && [ -s "$D/pil/$c-$s/metrics.json" ] && ok || bad "missing run $c-$s"
+    done
+done
+for s in scenario-1 scenario-2; do
+    [ -s "$D/pil/smc-ga-$s.png" ] && ok || bad "missing robustness run $s"
+done
+# every progress step was shown
+[ "$(grep -c '^demo \[[1-6]/6\]' "$T/out.txt")" -eq 6 ] && ok || bad "progress lines: $(grep -c '^demo \[' "$T/out.txt")"
+# every number finite: no nan or inf anywhere in the report
+grep -Eiwq 'nan|-?inf' "$D/report.md" && bad "non-finite number in the report: $(grep -Eiwo 'nan|-?inf' "$D/report.md" | head -3)" || ok
+# self-contained HTML: every figure of the Markdown embedded, no file reference
+nimg=$(grep -c '^!\[' "$D/report.md")
+nemb=$(grep -o 'data:image/png;base64,' "$D/report.html" | wc -l)
+[ "$nimg" -ge 13 ] && [ "$nimg" -eq "$nemb" ] && ok || bad "figures: $nimg in the Markdown, $nemb embedded"
+grep -q 'src="[^d]' "$D/report.html" && bad "report.html refers to a file" || ok
+# Table IV equals the metrics JSON: the chattering and overshoot cells of every column
+row() { grep "^| $1 |" "$D/report.md"; }
+col=1
+for c in pid smc smc-ga fpdc; do
+    for s in test-case-1 test-case-2; do
+        col=$((col + 1))
+        j=$D/pil/$c-$s/metrics.json
+        tv=$(grep -o '"tv_per_s": [-0-9.e]*' "$j" | awk '{s += $2} END {printf "%.0f", s * 180 / 3.14159265358979323846}')
+        cell=$(row "Chattering phenomenon" | awk -F'|' -v k="$((col + 1))" '{print $k}')
+        echo "$cell" | grep -q "TV $tv deg/s" && ok || bad "Table IV $c $s chattering: '$cell', JSON gives TV $tv"
+        os=$(grep -o '"heading": {[^}]*' "$j" | grep -o '"overshoot_pct": [-0-9.e]*' | awk '{printf "%.1f", $2}')
+        [ -z "$os" ] && os=$(grep -o '"depth": {[^}]*' "$j" | grep -o '"overshoot_pct": [-0-9.e]*' | awk '{printf "%.1f", $2}')
+        cell=$(row "Overshoot" | awk -F'|' -v k="$((col + 1))" '{print $k}')
+        echo "$cell" | grep -q ": $os %" && ok || bad "Table IV $c $s overshoot: '$cell', JSON gives $os %"
+    done
+done
+# the report's real-time section holds the stats file's numbers
+cyc=$(grep -o '"cycles": [0-9]*' "$D/rt/target-stats.json" | awk '{print $2}')
+grep -q "100 Hz, wall-clock paced, on test case 1 with the proposed SMC: $cyc cycles" "$D/report.md" && ok ||
+    bad "real-time section does not say $cyc cycles"
+# a second run with nothing changed reuses everything
+tools/demo.sh "$BIN" "$D" >"$T/out2.txt" 2>&1
+[ "$(grep -c 'up to date' "$T/out2.txt")" -ge 13 ] && ok || bad "second demo run redid work: $(grep -c 'up to date' "$T/out2.txt") steps reused"
+echo "demo: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
