@@ -5,12 +5,7 @@
 set -u
 BIN=${1:-build/bin}
 SIM=$BIN/auv-sim
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+. "$(dirname "$0")/lib.sh"
 expect_rc() { # want, description, command...
     want=$1; shift; what=$1; shift
     "$@" >"$T/out" 2>"$T/err"; rc=$?

@@ -5,12 +5,7 @@
 # Usage: tests/demo_test.sh BINDIR   (from the top of the checkout)
 set -u
 BIN=${1:-build/bin}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+. "$(dirname "$0")/lib.sh"
 
 DEMO_DURATION=15 DEMO_RT_SECONDS=3 \
     DEMO_GA_ARGS="--set ga.population=8 --set ga.generations=2 --duration 15 -q" \

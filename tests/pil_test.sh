@@ -4,12 +4,7 @@
 # Usage: tests/pil_test.sh BINDIR   (from the top of the checkout)
 set -u
 BIN=${1:-build/bin}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+. "$(dirname "$0")/lib.sh"
 NS="unshare -n"
 [ "$(id -u)" -eq 0 ] || NS="unshare -rn"
 URL="udpm://239.255.76.67:7667?ttl=0"

@@ -131,7 +131,7 @@ static void image(const char *rel, const char *caption)
     fputs("</figcaption></figure>\n", html);
 }
 
-/* "key": number from a small JSON file (our own formats); NAN when absent */
+/* "key" (in "obj") of a small JSON file of ours; NaN when absent */
 static double json_num(const char *path, const char *obj, const char *key)
 {
     static char txt[65536];
@@ -141,25 +141,8 @@ static double json_num(const char *path, const char *obj, const char *key)
     const size_t n = fread(txt, 1, sizeof txt - 1, f);
     fclose(f);
     txt[n] = '\0';
-    const char *p = txt;
-    char pat[96];
-    if (obj != NULL) {
-        snprintf(pat, sizeof pat, "\"%s\": ", obj);
-        if ((p = strstr(txt, pat)) == NULL)
-            return NAN;
-    }
-    snprintf(pat, sizeof pat, "\"%s\": ", key);
-    const char *q = strstr(p, pat);
-    if (q == NULL)
-        return NAN;
-    const char *val = q + strlen(pat);
-    if (strncmp(val, "true", 4) == 0)
-        return 1.0;
-    if (strncmp(val, "false", 5) == 0)
-        return 0.0;
-    char *e = NULL;
-    const double v = strtod(val, &e);
-    return e == val ? NAN : v;
+    double v;
+    return metrics_json_number(txt, obj, key, &v) == 0 ? v : NAN;
 }
 
 static int load_metrics(const char *ctrl, const char *scn, metrics_t *m)
@@ -171,11 +154,6 @@ static int load_metrics(const char *ctrl, const char *scn, metrics_t *m)
         return -1;
     }
     return 0;
-}
-
-static double chatter(const metrics_t *m)
-{
-    return R2D * (m->rudder.tv_per_s + m->elevator.tv_per_s);
 }
 
 int main(int argc, char **argv)
@@ -351,9 +329,9 @@ int main(int argc, char **argv)
         /* generated from the metrics, not written by hand */
         int lo = 0, hi = 0;
         for (int i = 1; i < 4; i++) {
-            if (chatter(&m[0][i]) < chatter(&m[0][lo]))
+            if (metrics_chatter_deg_s(&m[0][i]) < metrics_chatter_deg_s(&m[0][lo]))
                 lo = i;
-            if (chatter(&m[0][i]) > chatter(&m[0][hi]))
+            if (metrics_chatter_deg_s(&m[0][i]) > metrics_chatter_deg_s(&m[0][hi]))
                 hi = i;
         }
         int os = 0;
@@ -366,10 +344,12 @@ int main(int argc, char **argv)
                  "SMC's chattering is %.1f times the proposed SMC's. The largest heading "
                  "overshoot is the %s's, %.1f %% (PID %.1f %%, FPDC %.1f %%, conventional SMC "
                  "%.1f %%, proposed SMC %.1f %%).",
-                 cnames[lo], chatter(&m[0][lo]), cnames[hi], chatter(&m[0][hi]),
-                 chatter(&m[0][1]) / chatter(&m[0][2]), cnames[os], m[0][os].heading.overshoot_pct,
-                 m[0][0].heading.overshoot_pct, m[0][3].heading.overshoot_pct,
-                 m[0][1].heading.overshoot_pct, m[0][2].heading.overshoot_pct);
+                 cnames[lo], metrics_chatter_deg_s(&m[0][lo]), cnames[hi],
+                 metrics_chatter_deg_s(&m[0][hi]),
+                 metrics_chatter_deg_s(&m[0][1]) / metrics_chatter_deg_s(&m[0][2]), cnames[os],
+                 m[0][os].heading.overshoot_pct, m[0][0].heading.overshoot_pct,
+                 m[0][3].heading.overshoot_pct, m[0][1].heading.overshoot_pct,
+                 m[0][2].heading.overshoot_pct);
         para(t);
         snprintf(t, sizeof t,
                  "The GA's tuning moved, from the conventional to the proposed SMC on test case "

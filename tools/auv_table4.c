@@ -77,11 +77,6 @@ typedef struct {
     const paper_col_t *paper;
 } col_t;
 
-static double chatter(const metrics_t *m)
-{
-    return R2D * (m->rudder.tv_per_s + m->elevator.tv_per_s);
-}
-
 /* overshoot and rise of the channel that has steps: heading, else depth */
 static double overshoot(const metrics_t *m)
 {
@@ -104,7 +99,7 @@ static int agrees(int row, const char *word, const metrics_t *all, int nc, int c
     const metrics_t *m = &all[c];
     double lo = INFINITY, hi = 0, fast = INFINITY;
     for (int i = 0; i < nc; i++) {
-        const double ch = chatter(&all[i]);
+        const double ch = metrics_chatter_deg_s(&all[i]);
         lo = ch < lo ? ch : lo;
         const double a = row == ROW_RUDDER ? all[i].rudder.max_abs : all[i].elevator.max_abs;
         hi = a > hi ? a : hi;
@@ -115,7 +110,7 @@ static int agrees(int row, const char *word, const metrics_t *all, int nc, int c
     const double os = overshoot(m);
     switch (row) {
     case ROW_CHATTER: {
-        const int high = chatter(m) >= 3.0 * lo;
+        const int high = metrics_chatter_deg_s(m) >= 3.0 * lo;
         return strcmp(word, "High") == 0 ? high : !high;
     }
     case ROW_RUDDER:
@@ -146,7 +141,7 @@ static void cell(FILE *f, int row, const metrics_t *m)
 {
     switch (row) {
     case ROW_CHATTER:
-        fprintf(f, "TV %.0f deg/s", chatter(m));
+        fprintf(f, "TV %.0f deg/s", metrics_chatter_deg_s(m));
         break;
     case ROW_RUDDER:
         fprintf(f, "max %.1f, rms %.1f deg", R2D * m->rudder.max_abs, R2D * m->rudder.rms);

@@ -184,21 +184,18 @@ int metrics_write_json(FILE *f, const metrics_t *m, const char *controller, cons
     return ferror(f) ? -1 : 0;
 }
 
-/* Our own format, read back: the value of "key" inside the object of "channel" (or at the top
- * level when channel is NULL). */
-static int getnum(const char *txt, const char *channel, const char *key, double *v)
+int metrics_json_number(const char *txt, const char *obj, const char *key, double *v)
 {
     const char *p = txt;
-    char pat[64];
-    if (channel != NULL) {
-        snprintf(pat, sizeof pat, "\"%s\": {", channel);
-        p = strstr(txt, pat);
-        if (p == NULL)
+    char pat[96];
+    if (obj != NULL) {
+        snprintf(pat, sizeof pat, "\"%s\": ", obj);
+        if ((p = strstr(txt, pat)) == NULL)
             return -1;
     }
     snprintf(pat, sizeof pat, "\"%s\": ", key);
     const char *q = strstr(p, pat);
-    const char *end = channel != NULL ? strchr(p, '}') : NULL;
+    const char *end = obj != NULL ? strchr(p, '}') : NULL;
     if (q == NULL || (end != NULL && q > end))
         return -1;
     q += strlen(pat);
@@ -206,9 +203,18 @@ static int getnum(const char *txt, const char *channel, const char *key, double 
         *v = NAN;
         return 0;
     }
+    if (strncmp(q, "true", 4) == 0 || strncmp(q, "false", 5) == 0) {
+        *v = q[0] == 't' ? 1.0 : 0.0;
+        return 0;
+    }
     char *e = NULL;
     *v = strtod(q, &e);
     return e == q ? -1 : 0;
+}
+
+double metrics_chatter_deg_s(const metrics_t *m)
+{
+    return (m->rudder.tv_per_s + m->elevator.tv_per_s) * 180.0 / 3.14159265358979323846;
 }
 
 int metrics_read_json(const char *path, metrics_t *m, char *why, size_t n)
@@ -253,7 +259,7 @@ int metrics_read_json(const char *path, metrics_t *m, char *why, size_t n)
         {NULL, "J_vertical", &m->J_vertical},
     };
     for (size_t i = 0; i < sizeof f2 / sizeof f2[0]; i++)
-        if (getnum(txt, f2[i].ch, f2[i].key, f2[i].v) != 0) {
+        if (metrics_json_number(txt, f2[i].ch, f2[i].key, f2[i].v) != 0) {
             snprintf(why, n, "%s: no %s%s%s in the metrics", path, f2[i].ch ? f2[i].ch : "",
                      f2[i].ch ? "." : "", f2[i].key);
             return -1;

@@ -47,6 +47,16 @@ typedef struct {
 
 void metrics_compute(const cl_trace_t *tr, const scenario_t *s, double dt, metrics_t *m);
 /**
+ * The number of "key" in the JSON text, inside the object "obj" when obj is not NULL (our own
+ * flat formats: metrics, target stats). null gives NaN, true 1, false 0.
+ * @return 0, or -1 when the key is missing or not a number.
+ */
+int metrics_json_number(const char *txt, const char *obj, const char *key, double *v);
+
+/** The chattering index of Table IV: total variation of rudder plus elevator [deg/s]. */
+double metrics_chatter_deg_s(const metrics_t *m);
+
+/**
  * Reads back a file written by metrics_write_json (null as NaN).
  * @return 0, or -1 with `why` set (file, or the member that is missing).
  */
