@@ -171,7 +171,7 @@ check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so
 
 demo:
 	@tools/deps.sh --if-missing
-	@$(MAKE) --no-print-directory demo-run
+	@$(MAKE) --no-print-directory -s demo-run
 demo-run: $(BINS)
 	tools/demo.sh $(B)/bin out/demo
 
