@@ -22,7 +22,7 @@ endif
 CFLAGS  += $(STD) $(WARN) $(OPT) $(INC) $(DEFS) -MMD -MP
 LDFLAGS += $(LDSAN)
 
-YAML_LIBS    := -lyaml
+YAML_LIBS    := -lyaml -lz
 SUNDIALS_LIBS:= -lsundials_cvode -lsundials_nvecserial
 LAPACK_LIBS  := -llapacke
 LCM_LIBS     := $(shell pkg-config --libs lcm 2>/dev/null || echo -llcm)
@@ -30,7 +30,8 @@ LCM_JAR      := /usr/share/java/lcm.jar
 CHECK_CFLAGS := $(shell pkg-config --cflags check 2>/dev/null)
 CHECK_LIBS   := $(shell pkg-config --libs check 2>/dev/null || echo -lcheck -lsubunit -lrt -lpthread)
 
-COMMON_SRC := common/log.c common/rng.c common/cfg.c common/paths.c common/timeutil.c
+COMMON_SRC := common/log.c common/rng.c common/cfg.c common/paths.c common/timeutil.c \
+              common/seal.c
 # the vehicle model and every config schema: no CVODE, so the target can link it
 MODEL_SRC  := plant/model.c plant/vehicle_cfg.c plant/plant_cfg.c plant/actuator.c \
               plant/disturbance.c plant/noise.c
@@ -131,11 +132,11 @@ $(B)/bin/auv-plant: $(call obj,plant/plant_main.c) $(LIBS) $(LIB_LCMT)
 
 $(B)/bin/auv-log2csv: $(call obj,tools/auv_log2csv.c) $(LIB_COMMON) $(LIB_LCMT)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS) -lz
 
 $(B)/bin/bench-rtt: $(call obj,tools/bench_rtt.c) $(LIB_COMMON) $(LIB_LCMT)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS) -lz
 
 $(B)/bin/bench-ctrl: $(call obj,tools/bench_ctrl.c) $(LIB_CTRL) $(LIB_MODEL) $(LIB_COMMON)
 	@mkdir -p $(dir $@)

@@ -30,6 +30,7 @@
 #include "paths.h"
 #include "plant.h"
 #include "reference.h"
+#include "seal.h"
 #include "timeutil.h"
 #include "vehicle_cfg.h"
 
@@ -55,7 +56,9 @@ static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *u)
     (void)ch;
     (void)u;
     auv_fin_cmd_t m;
-    if (auv_fin_cmd_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+    if (!seal_ok(rb->data, (int)rb->data_size) ||
+        auv_fin_cmd_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size ||
+        !isfinite(m.rudder) || !isfinite(m.elevator) || !isfinite(m.thrust)) {
         g.decode_errors++;
         return;
     }
@@ -74,7 +77,8 @@ static void on_ref(const lcm_recv_buf_t *rb, const char *ch, void *u)
     (void)ch;
     (void)u;
     auv_reference_t m;
-    if (auv_reference_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+    if (!seal_ok(rb->data, (int)rb->data_size) ||
+        auv_reference_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
         g.decode_errors++;
         return;
     }
@@ -105,14 +109,18 @@ static int publish_state(lcm_t *lcm, int64_t boot, int64_t seq, double t, const 
     }
     s.flags = last ? 1 : 0;
     const int n = auv_state_t_encode(buf, 0, (int)sizeof buf, &s);
+    if (n > 0)
+        seal_put(buf, n);
     return n > 0 && lcm_publish(lcm, "AUV_STATE", buf, (unsigned)n) == 0 ? 0 : -1;
 }
 
 static void publish_end(lcm_t *lcm)
 {
     static uint8_t buf[128];
-    auv_run_t r = {time_now_us(), g.run_id, 2};
+    auv_run_t r = {time_now_us(), g.run_id, 2, 0};
     const int n = auv_run_t_encode(buf, 0, (int)sizeof buf, &r);
+    if (n > 0)
+        seal_put(buf, n);
     for (int i = 0; i < 3 && n > 0; i++) /* UDP may drop one; the target needs only one */
         lcm_publish(lcm, "AUV_RUN", buf, (unsigned)n);
 }

@@ -65,15 +65,15 @@ static struct {
     int cmd_len;
     int64_t publish_errors;
     long minflt, majflt; /* page faults during the loop (getrusage before and after it) */
+    uint64_t run_decode_errors;
 } g;
 
 static void on_state(const lcm_recv_buf_t *rb, const char *ch, void *user)
 {
     (void)ch;
     (void)user;
-    const uint64_t old = g.mb.old;
-    mailbox_offer(&g.mb, rb->data, (int)rb->data_size);
-    if (g.mb.old != old && g.mb.msg.seq == g.last_seq)
+    const mb_class_t c = mailbox_offer(&g.mb, rb->data, (int)rb->data_size, time_now_us());
+    if (c == MB_DUPLICATE && g.mb.msg.seq == g.last_seq)
         g.resend = 1; /* the plant did not hear our answer: say it again, do not recompute */
 }
 
@@ -82,16 +82,20 @@ static void on_run(const lcm_recv_buf_t *rb, const char *ch, void *user)
     (void)ch;
     (void)user;
     auv_run_t m;
-    if (auv_run_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
-        g.mb.decode_errors++;
+    if (!seal_ok(rb->data, (int)rb->data_size) ||
+        auv_run_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+        g.run_decode_errors++;
         return;
     }
     if ((g.run_id == 0 || m.run_id == g.run_id) && m.event == 2)
         g.run_over = 1;
 }
 
-static void publish(const char *channel, const uint8_t *buf, int len)
+/* Seals (CRC-32 in the last field) and publishes an encoded message. */
+static void publish(const char *channel, uint8_t *buf, int len)
 {
+    if (len > 0)
+        seal_put(buf, len);
     if (len < 0 || lcm_publish(g.lcm, channel, buf, (unsigned)len) != 0)
         g.publish_errors++;
 }
@@ -112,11 +116,11 @@ static void answer(const auv_state_t *s)
     refgen_step(&g.ref, s->t, dt, &r);
     ctrl_step(&g.ctrl, &r, x, dt, &o);
     const int64_t now = time_now_us();
-    auv_reference_t rm = {now, g.run_id, s->seq, r.psi_d, r.r_d, r.z_d, r.theta_d, o.theta_cmd};
+    auv_reference_t rm = {now, g.run_id, s->seq, r.psi_d, r.r_d, r.z_d, r.theta_d, o.theta_cmd, 0};
     publish("AUV_REFERENCE", g.ref_buf,
             auv_reference_t_encode(g.ref_buf, 0, (int)sizeof g.ref_buf, &rm));
-    auv_fin_cmd_t cm = {now,      g.boot_id, g.run_id,   ++g.cmd_seq, s->seq,
-                        s->utime, o.rudder,  o.elevator, o.thrust,    (int32_t)o.flags};
+    auv_fin_cmd_t cm = {now,      g.boot_id,  g.run_id, ++g.cmd_seq,      s->seq, s->utime,
+                        o.rudder, o.elevator, o.thrust, (int32_t)o.flags, 0};
     g.cmd_len = auv_fin_cmd_t_encode(g.cmd_buf, 0, (int)sizeof g.cmd_buf, &cm);
     publish("AUV_FIN_CMD", g.cmd_buf, g.cmd_len);
     g.last_seq = s->seq;
@@ -125,7 +129,7 @@ static void answer(const auv_state_t *s)
 static void publish_status(int realtime, int locked)
 {
     auv_target_status_t st;
-    g.cnt.decode_errors = g.mb.decode_errors;
+    g.cnt.decode_errors = mailbox_rejected(&g.mb) + g.run_decode_errors;
     status_fill(&st, time_now_us(), g.boot_id, g.run_id, &g.sched, &g.wake, &g.compute, &g.cnt,
                 realtime, locked);
     publish("AUV_TARGET_STATUS", g.st_buf,
@@ -219,15 +223,19 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
     rt_hist_json(f, &g.compute);
     fprintf(f,
             ",\n  \"stale_cycles\": %llu,\n  \"decode_errors\": %llu,\n"
-            "  \"states_received\": %llu,\n  \"states_superseded\": %llu,\n"
-            "  \"states_old\": %llu,\n  \"states_foreign\": %llu,\n"
-            "  \"publish_errors\": %lld,\n  \"page_faults_in_loop\": {\"minor\": %ld, "
-            "\"major\": %ld},\n  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
-            (unsigned long long)g.cnt.stale_cycles, (unsigned long long)g.mb.decode_errors,
-            (unsigned long long)g.mb.received, (unsigned long long)g.mb.superseded,
-            (unsigned long long)g.mb.old, (unsigned long long)g.mb.foreign,
-            (long long)g.publish_errors, g.minflt, g.majflt, rt->fifo ? "true" : "false",
-            rt->locked ? "true" : "false");
+            "  \"states_received\": %llu,\n  \"states_superseded\": %llu,\n  \"states\": {",
+            (unsigned long long)g.cnt.stale_cycles,
+            (unsigned long long)(mailbox_rejected(&g.mb) + g.run_decode_errors),
+            (unsigned long long)g.mb.received, (unsigned long long)g.mb.superseded);
+    for (int i = 0; i < MB_NCLASS; i++)
+        fprintf(f, "%s\"%s\": %llu", i ? ", " : "", mb_class_names[i],
+                (unsigned long long)g.mb.count[i]);
+    fprintf(f,
+            "},\n  \"conflict_alarm\": %s,\n  \"publish_errors\": %lld,\n"
+            "  \"page_faults_in_loop\": {\"minor\": %ld, \"major\": %ld},\n"
+            "  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
+            g.mb.conflict ? "true" : "false", (long long)g.publish_errors, g.minflt, g.majflt,
+            rt->fifo ? "true" : "false", rt->locked ? "true" : "false");
     if (fclose(f) != 0) {
         log_error("writing %s failed: %s", path, strerror(errno));
         return -1;

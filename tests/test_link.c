@@ -7,6 +7,7 @@
 #include "auv_state_t.h"
 #include "link.h"
 #include "rt.h"
+#include "seal.h"
 #include "suites.h"
 
 #define MS 1000000LL
@@ -86,7 +87,7 @@ END_TEST
 static void on_state(const lcm_recv_buf_t *rb, const char *ch, void *user)
 {
     (void)ch;
-    mailbox_offer(user, rb->data, (int)rb->data_size);
+    mailbox_offer(user, rb->data, (int)rb->data_size, 0);
 }
 
 static void publish_state(lcm_t *lcm, int64_t run, int64_t boot, int64_t seq)
@@ -99,6 +100,7 @@ static void publish_state(lcm_t *lcm, int64_t run, int64_t boot, int64_t seq)
     s.seq = seq;
     s.t = 0.01 * (double)seq;
     const int n = auv_state_t_encode(buf, 0, (int)sizeof buf, &s);
+    seal_put(buf, n);
     ck_assert_int_eq(lcm_publish(lcm, "AUV_STATE", buf, (unsigned)n), 0);
 }
 
@@ -125,16 +127,81 @@ START_TEST(mailbox_keeps_the_newest_of_a_burst)
     ck_assert_int_eq(mailbox_take(&mb, &s), 0); /* taken once */
     ck_assert_uint_eq(mb.received, 50);
     ck_assert_uint_eq(mb.superseded, 49);
-    ck_assert_uint_eq(mb.foreign, 1);
-    ck_assert_uint_eq(mb.old, 1);
-    ck_assert_uint_eq(mb.decode_errors, 1);
-    /* a restarted plant (new boot id) starts again at seq 0: accepted */
-    publish_state(lcm, 5, 78, 0);
-    while (lcm_handle_timeout(lcm, 0) > 0) {
-    }
-    ck_assert_int_eq(mailbox_take(&mb, &s), 1);
-    ck_assert_int_eq(s.seq, 0);
+    ck_assert_uint_eq(mb.count[MB_FOREIGN], 1);
+    ck_assert_uint_eq(mb.count[MB_REPLAY], 1);
+    ck_assert_uint_eq(mb.count[MB_BAD_SIZE], 1);
+    ck_assert_uint_eq(mailbox_rejected(&mb), 3);
     lcm_destroy(lcm);
+}
+END_TEST
+
+/* An encoded, sealed state; `mod` may change it before sealing. */
+static int make_state(uint8_t *buf, int64_t boot, int64_t seq, int64_t utime, double z)
+{
+    auv_state_t s;
+    memset(&s, 0, sizeof s);
+    s.run_id = 5;
+    s.boot_id = boot;
+    s.seq = seq;
+    s.utime = utime;
+    s.t = 0.01 * (double)seq;
+    s.eta[2] = z;
+    s.nu[0] = 1.5;
+    const int n = auv_state_t_encode(buf, 0, 256, &s);
+    seal_put(buf, n);
+    return n;
+}
+
+START_TEST(every_rejection_is_classified)
+{
+    static state_mailbox_t mb;
+    mailbox_init(&mb, 5);
+    mb.max_age_us = 500000;
+    uint8_t b[256];
+    int64_t now = 10000000;
+    int n = make_state(b, 1, 10, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_NEW);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_DUPLICATE);
+    n = make_state(b, 1, 11, now, 30.0);
+    uint8_t c[256];
+    memcpy(c, b, (size_t)n);
+    c[30] ^= 0x04; /* one bit flipped */
+    ck_assert_int_eq(mailbox_offer(&mb, c, n, now), MB_BAD_CRC);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n - 1, now), MB_BAD_SIZE); /* truncated */
+    uint8_t longer[300];
+    memcpy(longer, b, (size_t)n);
+    longer[n] = 0;
+    ck_assert_int_eq(mailbox_offer(&mb, longer, n + 1, now), MB_BAD_SIZE); /* trailing byte */
+    memcpy(c, b, (size_t)n);
+    c[0] ^= 0xff; /* another type's fingerprint */
+    ck_assert_int_eq(mailbox_offer(&mb, c, n, now), MB_BAD_TYPE);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_NEW);
+    n = make_state(b, 1, 12, now, NAN);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_NONFINITE);
+    n = make_state(b, 1, 12, now, 20000.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_RANGE);
+    n = make_state(b, 1, 13, now - 600000, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_STALE);
+    n = make_state(b, 1, 13, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_NEW);
+    n = make_state(b, 1, 9, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_REORDERED);
+    n = make_state(b, 1, 1, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_REPLAY);
+    /* a second publisher while the first is alive: an alarm */
+    n = make_state(b, 2, 0, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 100000), MB_CONFLICT);
+    ck_assert_int_eq(mb.conflict, 1);
+    /* the first falls silent; the second takes over after 5 consecutive valid states */
+    for (int k = 0; k < 4; k++) {
+        n = make_state(b, 2, k, now + 2000000, 30.0);
+        ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 2000000), MB_RESTARTING);
+    }
+    n = make_state(b, 2, 4, now + 2000000, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 2000000), MB_NEW);
+    ck_assert_int_eq(mb.restarted, 1);
+    ck_assert_uint_eq(mailbox_rejected(&mb), 15);
+    ck_assert_uint_eq(mb.count[MB_NEW], 4);
 }
 END_TEST
 
@@ -146,6 +213,7 @@ Suite *link_suite(void)
     tcase_add_test(tc, status_numbers_follow_the_fake_clock);
     tcase_add_test(tc, histogram_overflow_keeps_the_maximum);
     tcase_add_test(tc, mailbox_keeps_the_newest_of_a_burst);
+    tcase_add_test(tc, every_rejection_is_classified);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -16,6 +16,7 @@
 #include "auv_reference_t.h"
 #include "auv_state_t.h"
 #include "log.h"
+#include "seal.h"
 #include "paths.h"
 
 typedef struct {
@@ -102,7 +103,8 @@ int main(int argc, char **argv)
         events++;
         if (strcmp(ev->channel, "AUV_STATE") == 0) {
             auv_state_t s;
-            if (auv_state_t_decode(ev->data, 0, ev->datalen, &s) != ev->datalen)
+            if (!seal_ok(ev->data, ev->datalen) ||
+                auv_state_t_decode(ev->data, 0, ev->datalen, &s) != ev->datalen)
                 bad++;
             else if ((run == 0 || s.run_id == run) && row_for(s.seq, 0) == NULL) {
                 row_t *r = row_for(s.seq, 1);
@@ -116,7 +118,8 @@ int main(int argc, char **argv)
         } else if (strcmp(ev->channel, "AUV_FIN_CMD") == 0) {
             auv_fin_cmd_t m;
             row_t *r;
-            if (auv_fin_cmd_t_decode(ev->data, 0, ev->datalen, &m) != ev->datalen)
+            if (!seal_ok(ev->data, ev->datalen) ||
+                auv_fin_cmd_t_decode(ev->data, 0, ev->datalen, &m) != ev->datalen)
                 bad++;
             else if ((run == 0 || m.run_id == run) && (r = row_for(m.state_seq, 0)) != NULL &&
                      !r->have_c) {
@@ -127,7 +130,8 @@ int main(int argc, char **argv)
         } else if (strcmp(ev->channel, "AUV_REFERENCE") == 0) {
             auv_reference_t m;
             row_t *r;
-            if (auv_reference_t_decode(ev->data, 0, ev->datalen, &m) != ev->datalen)
+            if (!seal_ok(ev->data, ev->datalen) ||
+                auv_reference_t_decode(ev->data, 0, ev->datalen, &m) != ev->datalen)
                 bad++;
             else if ((run == 0 || m.run_id == run) && (r = row_for(m.state_seq, 0)) != NULL) {
                 r->r = m;

@@ -17,6 +17,7 @@
 #include "auv_fin_cmd_t.h"
 #include "auv_state_t.h"
 #include "log.h"
+#include "seal.h"
 #include "timeutil.h"
 
 static int64_t g_seq = -1, g_answered = -1;
@@ -119,6 +120,7 @@ int main(int argc, char **argv)
         st.nu[0] = 1.54;
         st.eta[2] = 30.0;
         const int len = auv_state_t_encode(buf, 0, (int)sizeof buf, &st);
+        seal_put(buf, len);
         const int64_t t0 = time_mono_ns();
         lcm_publish(lcm, target ? "AUV_STATE" : "PING_STATE", buf, (unsigned)len);
         while (g_answered != g_seq) {
