@@ -160,14 +160,20 @@ $(B)/tests/libmalloc_count.so: tests/malloc_count.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STD) $(WARN) -O2 -fPIC -shared -o $@ $<
 
+# malformed and hostile datagrams for the faults tests
+$(B)/tests/packet-suite: $(call obj,tests/packet_suite.c) $(LIB_COMMON) $(LIB_LCMT)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ -lz -lm
+
 # make check / make demo first install missing Debian packages, then build and run.
 check:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory check-run
-check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so
+check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/packet-suite
 	cd tests && ../$(TEST_BIN)
 	tests/cli_test.sh $(B)/bin
 	tests/pil_test.sh $(B)/bin
+	tests/faults_test.sh $(B)/bin
 	tests/demo_test.sh $(B)/bin
 
 demo:

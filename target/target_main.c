@@ -288,6 +288,7 @@ static void usage(FILE *f)
           "  --require-rt        fail if SCHED_FIFO, mlockall or the CPU pinning is refused\n"
           "                      (default: one warning, then carry on)\n"
           "  --duration S        stop after S seconds of wall time\n"
+          "  --max-age S         refuse states stamped more than S s ago (default 1; 0: off)\n"
           "  --stats FILE.json   write loop statistics on exit\n"
           "  --hist FILE.csv     write the wake-up and compute histograms (1 us bins) on exit\n"
           "  --set DOC.KEY=VALUE override a config value (controller, scenario, vehicle,\n"
@@ -320,13 +321,14 @@ int main(int argc, char **argv)
                                          {"help", no_argument, NULL, 'h'},
                                          {"version", no_argument, NULL, 'V'},
                                          {"hist", required_argument, NULL, 'H'},
+                                         {"max-age", required_argument, NULL, 'A'},
                                          {NULL, 0, NULL, 0}};
     static cfg_overrides_t ovr;
     const char *cfile = NULL, *sfile = NULL, *vfile = NULL, *pfile = NULL, *spfile = NULL;
     const char *url = NULL, *stats = NULL, *hist = NULL;
     char vb[512], pb[512], sb[512];
     int lockstep = 0, quiet = 0, c;
-    double max_s = 0.0;
+    double max_s = 0.0, max_age = 1.0;
     rt_opts_t ro = {80, -1, 0, 256 * 1024};
     cfg_error_t err;
 
@@ -392,6 +394,13 @@ int main(int argc, char **argv)
         case 'H':
             hist = optarg;
             break;
+        case 'A':
+            max_age = strtod(optarg, &end);
+            if (*end != '\0' || !(max_age >= 0)) {
+                log_error("--max-age: expected seconds >= 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
                 log_error("%s", err.msg);
@@ -442,6 +451,7 @@ int main(int argc, char **argv)
     const double U = model_trim_speed(&vehicle);
     refgen_init(&g.ref, &g.scn, x0[MX_PSI], x0[MX_Z], U, isnan(sp.u_d) ? U : sp.u_d);
     mailbox_init(&g.mb, g.run_id);
+    g.mb.max_age_us = (int64_t)(max_age * 1e6);
     rt_hist_reset(&g.wake);
     rt_hist_reset(&g.compute);
     g.boot_id = time_random_id();
@@ -453,7 +463,10 @@ int main(int argc, char **argv)
                   url ? url : "default URL");
         return 1;
     }
-    if (lcm_subscribe(g.lcm, "AUV_STATE", on_state, NULL) == NULL ||
+    lcm_subscription_t *ss = lcm_subscribe(g.lcm, "AUV_STATE", on_state, NULL);
+    /* LCM keeps 30 messages per subscription and drops the rest; the loop drains every
+     * cycle, so a larger queue only means that a burst is counted instead of lost */
+    if (ss == NULL || lcm_subscription_set_queue_capacity(ss, 1000) != 0 ||
         lcm_subscribe(g.lcm, "AUV_RUN", on_run, NULL) == NULL) {
         log_error("lcm_subscribe failed");
         lcm_destroy(g.lcm);

@@ -79,6 +79,21 @@ ip link set lo up
 ip link set lo multicast on
 ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
 URL="udpm://239.255.76.67:7667?ttl=0"
+# No LCM fragment (magic "LC03") reaches an LCM receive thread of ours: LCM 1.3.1 crashes on
+# a first fragment followed by one shorter than the fragment header, and our messages are far
+# below the fragmentation size, so a fragment on our port is never ours (README: faults).
+if command -v nft >/dev/null 2>&1; then
+    nft -f - <<'NFT' || echo "auv-pil: warning: nftables refused the LC03 filter" >&2
+table inet auv_lcm {
+    chain input {
+        type filter hook input priority 0; policy accept;
+        udp dport 7667 @th,64,32 0x4c433033 counter drop
+    }
+}
+NFT
+else
+    echo "auv-pil: warning: nft not found: LCM fragments are not filtered" >&2
+fi
 export LCM_DEFAULT_URL="$URL"
 echo "$$" >"$out/pil.pid" # lets 'make spy' join this namespace
 

@@ -1,0 +1,246 @@
+/*
+ * packet-suite: malformed and hostile datagrams on AUV_STATE, for the faults tests. Sends, in
+ * LCM's own framing (LC02 short messages, LC03 fragments) to the multicast group:
+ *   random payloads, a valid state truncated at every length, every single bit flipped, a
+ *   wrong type fingerprint, trailing bytes, NaN and out-of-range fields, duplicates,
+ *   reordered and replayed sequence numbers, stale time stamps, another run's states, and
+ *   LC03 fragments: LCM 1.3.1's crash pair (a valid first fragment, then a second shorter
+ *   than the 20-byte fragment header) and fragments cut at random lengths;
+ * then 500 valid states. Prints the number sent of each kind as key=value lines.
+ * Usage: packet-suite [--group 239.255.76.67] [--port 7667] [--run-id 5] [--seed 1]
+ */
+#include <arpa/inet.h>
+#include <math.h>
+#include <netinet/in.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "auv_state_t.h"
+#include "rng.h"
+#include "seal.h"
+#include "timeutil.h"
+
+static int g_sock;
+static struct sockaddr_in g_dst;
+static uint32_t g_lcmseq;
+static long g_sent_lc02, g_sent_lc03;
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v >> 24);
+    p[1] = (uint8_t)(v >> 16);
+    p[2] = (uint8_t)(v >> 8);
+    p[3] = (uint8_t)v;
+}
+
+static void send_raw(const uint8_t *d, size_t n)
+{
+    if (sendto(g_sock, d, n, 0, (const struct sockaddr *)&g_dst, sizeof g_dst) < 0)
+        perror("packet-suite: sendto");
+    /* pace a little: the point is to test classification, not to overflow buffers */
+    if (((g_sent_lc02 + g_sent_lc03) & 15) == 0) {
+        struct timespec ts = {0, 1000000};
+        nanosleep(&ts, NULL);
+    }
+}
+
+/* LC02: magic, sequence number, channel, NUL, payload */
+static void send_lc02(const uint8_t *payload, size_t n)
+{
+    uint8_t buf[2048];
+    const char *ch = "AUV_STATE";
+    put32(buf, 0x4c433032);
+    put32(buf + 4, g_lcmseq++);
+    memcpy(buf + 8, ch, strlen(ch) + 1);
+    const size_t h = 8 + strlen(ch) + 1;
+    if (n > sizeof buf - h)
+        n = sizeof buf - h;
+    memcpy(buf + h, payload, n);
+    send_raw(buf, h + n);
+    g_sent_lc02++;
+}
+
+/* LC03 fragment: magic, seq, message size, offset, fragment number, fragment count */
+static void send_lc03(uint32_t seq, uint32_t size, uint32_t off, uint16_t no, uint16_t cnt,
+                      size_t cut)
+{
+    uint8_t buf[512];
+    put32(buf, 0x4c433033);
+    put32(buf + 4, seq);
+    put32(buf + 8, size);
+    put32(buf + 12, off);
+    buf[16] = (uint8_t)(no >> 8);
+    buf[17] = (uint8_t)no;
+    buf[18] = (uint8_t)(cnt >> 8);
+    buf[19] = (uint8_t)cnt;
+    size_t n = 20;
+    if (no == 0) {
+        memcpy(buf + 20, "AUV_STATE", 10);
+        n += 10;
+    }
+    memset(buf + n, 0x55, 200);
+    n += 200;
+    send_raw(buf, cut < n ? cut : n);
+    g_sent_lc03++;
+}
+
+static int encode(uint8_t *buf, int64_t run, int64_t boot, int64_t seq, int64_t utime, double z,
+                  double u)
+{
+    auv_state_t s;
+    memset(&s, 0, sizeof s);
+    s.run_id = run;
+    s.boot_id = boot;
+    s.seq = seq;
+    s.utime = utime;
+    s.t = 0.01 * (double)seq;
+    s.eta[2] = z;
+    s.nu[0] = u;
+    const int n = auv_state_t_encode(buf, 0, 512, &s);
+    seal_put(buf, n);
+    return n;
+}
+
+int main(int argc, char **argv)
+{
+    const char *group = "239.255.76.67";
+    int port = 7667;
+    int64_t run = 5;
+    uint64_t seed = 1;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (strcmp(argv[i], "--group") == 0)
+            group = argv[i + 1];
+        else if (strcmp(argv[i], "--port") == 0)
+            port = atoi(argv[i + 1]);
+        else if (strcmp(argv[i], "--run-id") == 0)
+            run = atoll(argv[i + 1]);
+        else if (strcmp(argv[i], "--seed") == 0)
+            seed = (uint64_t)atoll(argv[i + 1]);
+    }
+    g_sock = socket(AF_INET, SOCK_DGRAM, 0);
+    unsigned char ttl = 0, loop = 1;
+    setsockopt(g_sock, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl);
+    setsockopt(g_sock, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop);
+    memset(&g_dst, 0, sizeof g_dst);
+    g_dst.sin_family = AF_INET;
+    g_dst.sin_port = htons((uint16_t)port);
+    inet_pton(AF_INET, group, &g_dst.sin_addr);
+    rng_t r;
+    rng_seed(&r, seed);
+    const int64_t boot = 4242;
+    uint8_t v[512], m[512];
+    long k_random = 0, k_trunc = 0, k_flip = 0, k_type = 0, k_trail = 0, k_nan = 0, k_range = 0,
+         k_dup = 0, k_reord = 0, k_replay = 0, k_stale = 0, k_foreign = 0, k_valid = 0;
+    int64_t seq = 1000;
+    /* a valid start, so that the sequence checks have something to compare with */
+    for (int i = 0; i < 20; i++) {
+        const int n = encode(v, run, boot, seq++, time_now_us(), 30.0, 1.5);
+        send_lc02(v, (size_t)n);
+        k_valid++;
+    }
+    const int n0 = encode(v, run, boot, seq, time_now_us(), 30.0, 1.5);
+    for (int i = 0; i < 3000; i++) { /* random payloads of random length */
+        const size_t n = 1 + (size_t)(rng_uniform(&r) * 400);
+        for (size_t j = 0; j < n; j++)
+            m[j] = (uint8_t)rng_next(&r);
+        send_lc02(m, n);
+        k_random++;
+    }
+    for (int len = 0; len < n0; len++) { /* truncated at every length */
+        send_lc02(v, (size_t)len);
+        k_trunc++;
+    }
+    for (int bit = 0; bit < 8 * n0; bit++) { /* every single bit flipped */
+        memcpy(m, v, (size_t)n0);
+        m[bit / 8] ^= (uint8_t)(1u << (bit % 8));
+        send_lc02(m, (size_t)n0);
+        k_flip++;
+    }
+    for (int i = 0; i < 100; i++) { /* another type's fingerprint, resealed */
+        memcpy(m, v, (size_t)n0);
+        m[i % 8] ^= 0x5a;
+        seal_put(m, n0);
+        send_lc02(m, (size_t)n0);
+        k_type++;
+    }
+    for (int i = 1; i <= 100; i++) { /* trailing bytes */
+        memcpy(m, v, (size_t)n0);
+        memset(m + n0, 0, (size_t)i);
+        send_lc02(m, (size_t)n0 + (size_t)i);
+        k_trail++;
+    }
+    for (int i = 0; i < 130; i++) { /* NaN and infinity, properly sealed */
+        const int n = encode(m, run, boot, seq + 1, time_now_us(), i % 2 ? NAN : INFINITY, 1.5);
+        send_lc02(m, (size_t)n);
+        k_nan++;
+    }
+    for (int i = 0; i < 100; i++) { /* out of range: 20 km deep, 50 m/s */
+        const int n = encode(m, run, boot, seq + 1, time_now_us(), i % 2 ? 20000.0 : 30.0,
+                             i % 2 ? 1.5 : 50.0);
+        send_lc02(m, (size_t)n);
+        k_range++;
+    }
+    for (int i = 0; i < 200; i++) { /* another run on the same channel */
+        const int n = encode(m, run + 1, boot, seq + 1, time_now_us(), 30.0, 1.5);
+        send_lc02(m, (size_t)n);
+        k_foreign++;
+    }
+    for (int i = 0; i < 200; i++) { /* stale: stamped 5 s ago */
+        const int n = encode(m, run, boot, seq + 1, time_now_us() - 5000000, 30.0, 1.5);
+        send_lc02(m, (size_t)n);
+        k_stale++;
+    }
+    /* sequence: one new state, then its duplicates, reordered and replayed ones */
+    {
+        const int n = encode(m, run, boot, seq + 50, time_now_us(), 30.0, 1.5);
+        send_lc02(m, (size_t)n);
+        k_valid++;
+        for (int i = 0; i < 500; i++) {
+            send_lc02(m, (size_t)n);
+            k_dup++;
+        }
+        for (int i = 0; i < 500; i++) {
+            const int n2 = encode(m, run, boot, seq + 40 + i % 10, time_now_us(), 30.0, 1.5);
+            send_lc02(m, (size_t)n2);
+            k_reord++;
+        }
+        for (int i = 0; i < 500; i++) {
+            const int n2 = encode(m, run, boot, seq - 100 - i, time_now_us(), 30.0, 1.5);
+            send_lc02(m, (size_t)n2);
+            k_replay++;
+        }
+        seq += 51;
+    }
+    /* LC03: the crash pair, and fragments cut at random lengths */
+    long k_crash = 0, k_frag = 0;
+    for (int i = 0; i < 100; i++) {
+        send_lc03(9000 + (uint32_t)i, 70000, 0, 0, 2, 10000);
+        send_lc03(9000 + (uint32_t)i, 70000, 65000, 1, 2, 8 + (size_t)(i % 12));
+        k_crash += 2;
+    }
+    for (int i = 0; i < 600; i++) {
+        send_lc03(20000 + (uint32_t)i, 70000, (uint32_t)(i % 2) * 65000, (uint16_t)(i % 2), 2,
+                  (size_t)(rng_uniform(&r) * 240));
+        k_frag++;
+    }
+    /* and then 500 valid states, which must all be accepted */
+    long k_after = 0;
+    for (int i = 0; i < 500; i++) {
+        const int n = encode(m, run, boot, seq++, time_now_us(), 30.0, 1.5);
+        send_lc02(m, (size_t)n);
+        k_after++;
+    }
+    printf("random=%ld\ntruncated=%ld\nbit_flips=%ld\nwrong_type=%ld\ntrailing=%ld\n"
+           "nonfinite=%ld\nout_of_range=%ld\nforeign=%ld\nstale=%ld\nduplicate=%ld\n"
+           "reordered=%ld\nreplayed=%ld\nlc03_crash_pair=%ld\nlc03_truncated=%ld\n"
+           "valid_before=%ld\nvalid_after=%ld\nlc02_total=%ld\nlc03_total=%ld\n",
+           k_random, k_trunc, k_flip, k_type, k_trail, k_nan, k_range, k_foreign, k_stale, k_dup,
+           k_reord, k_replay, k_crash, k_frag, k_valid, k_after, g_sent_lc02, g_sent_lc03);
+    close(g_sock);
+    return 0;
+}
