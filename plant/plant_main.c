@@ -162,6 +162,7 @@ static void usage(FILE *f)
           "  --out FILE.csv      the run (the columns of auv-sim); default standard output\n"
           "  --metrics FILE.json the run's metrics (as auv-sim --metrics)\n"
           "  --label NAME        controller name in the metrics (default pil)\n"
+          "  --neutral-after S   real time: no command for S s -> fins neutral (default 0.5)\n"
           "  --set DOC.KEY=VALUE override a config value (vehicle, plant, scenario, disturbance)\n"
           "  -q, --quiet         no summary\n"
           "  -h, --help, -V, --version\n"
@@ -173,21 +174,29 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"scenario", required_argument, NULL, 'S'}, {"vehicle", required_argument, NULL, 'v'},
-        {"plant", required_argument, NULL, 'p'},    {"lcm-url", required_argument, NULL, 'l'},
-        {"run-id", required_argument, NULL, 'r'},   {"lockstep", no_argument, NULL, 'L'},
-        {"timeout", required_argument, NULL, 'T'},  {"duration", required_argument, NULL, 'd'},
-        {"out", required_argument, NULL, 'o'},      {"metrics", required_argument, NULL, 'M'},
-        {"set", required_argument, NULL, 's'},      {"quiet", no_argument, NULL, 'q'},
-        {"label", required_argument, NULL, 'b'},    {"help", no_argument, NULL, 'h'},
-        {"version", no_argument, NULL, 'V'},        {NULL, 0, NULL, 0}};
+    static const struct option opts[] = {{"scenario", required_argument, NULL, 'S'},
+                                         {"vehicle", required_argument, NULL, 'v'},
+                                         {"plant", required_argument, NULL, 'p'},
+                                         {"lcm-url", required_argument, NULL, 'l'},
+                                         {"run-id", required_argument, NULL, 'r'},
+                                         {"lockstep", no_argument, NULL, 'L'},
+                                         {"timeout", required_argument, NULL, 'T'},
+                                         {"duration", required_argument, NULL, 'd'},
+                                         {"out", required_argument, NULL, 'o'},
+                                         {"metrics", required_argument, NULL, 'M'},
+                                         {"set", required_argument, NULL, 's'},
+                                         {"quiet", no_argument, NULL, 'q'},
+                                         {"label", required_argument, NULL, 'b'},
+                                         {"neutral-after", required_argument, NULL, 'N'},
+                                         {"help", no_argument, NULL, 'h'},
+                                         {"version", no_argument, NULL, 'V'},
+                                         {NULL, 0, NULL, 0}};
     static cfg_overrides_t ovr;
     const char *sfile = NULL, *vfile = NULL, *pfile = NULL, *url = NULL, *out_file = NULL;
     const char *metrics_file = NULL, *duration = NULL, *label = "pil";
     char vb[512], pb[512], arg[64];
     int lockstep = 0, quiet = 0, c;
-    double timeout = 10.0;
+    double timeout = 10.0, neutral_after = 0.5;
     cfg_error_t err;
     g.run_id = 1;
 
@@ -235,6 +244,13 @@ int main(int argc, char **argv)
             break;
         case 'b':
             label = optarg;
+            break;
+        case 'N':
+            neutral_after = strtod(optarg, &end);
+            if (*end != '\0' || !(neutral_after > 0)) {
+                log_error("--neutral-after: expected seconds > 0, got '%s'", optarg);
+                return 2;
+            }
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
@@ -322,7 +338,10 @@ int main(int argc, char **argv)
     fin_cmd_t held = neutral;
     plant_sample_t smp;
     double y[MODEL_NX];
-    uint64_t late = 0, missing = 0;
+    uint64_t late = 0, missing = 0, cmds_seen = 0, neutral_events = 0;
+    int64_t last_cmd_ns = 0;
+    const int64_t neutral_ns = (int64_t)(neutral_after * 1e9);
+    int was_neutral = 0;
     int rc = 0;
     const int64_t w0 = time_mono_ns();
     int64_t next = w0;
@@ -373,8 +392,17 @@ int main(int argc, char **argv)
                 else if (g.cmd.state_seq != k - 1)
                     late++; /* no answer to the last state: hold the newest we have */
             }
-            if (g.have_cmd)
+            if (g.have_cmd && g.cmds != cmds_seen) {
+                cmds_seen = g.cmds;
+                last_cmd_ns = time_mono_ns();
+                was_neutral = 0;
                 held = (fin_cmd_t){g.cmd.rudder, g.cmd.elevator, g.cmd.thrust};
+            } else if (last_cmd_ns != 0 && time_mono_ns() - last_cmd_ns > neutral_ns) {
+                held = neutral; /* the target is silent: fins to neutral */
+                if (!was_neutral)
+                    neutral_events++;
+                was_neutral = 1;
+            }
             publish_state(lcm, boot, k, t, y, k == n);
         }
         plant.cmd = held;
@@ -428,10 +456,11 @@ int main(int argc, char **argv)
     }
     if (!quiet)
         log_info("%s: %zu samples in %.2f s (%.0f steps/s), %llu commands, %llu late, "
-                 "%llu missing, %llu foreign, %llu undecodable",
+                 "%llu missing, %llu foreign, %llu undecodable, %llu times neutral",
                  lockstep ? "lockstep" : "paced", tr.n, wall, wall > 0 ? (double)tr.n / wall : 0.0,
                  (unsigned long long)g.cmds, (unsigned long long)late, (unsigned long long)missing,
-                 (unsigned long long)g.foreign, (unsigned long long)g.decode_errors);
+                 (unsigned long long)g.foreign, (unsigned long long)g.decode_errors,
+                 (unsigned long long)neutral_events);
     free(tr.s);
     lcm_destroy(lcm);
     plant_free(&plant);

@@ -60,5 +60,39 @@ echo "faults: $total datagrams: $rej refused by the target ($(grep -o '"states":
 $NS sh "$T/run.sh" nofilter
 echo "faults: without the LC03 filter the target: $(cat "$T/rc-nofilter") (died 139 = SIGSEGV in LCM's receive thread)"
 
+# 3. kill -9 of the plant: the target commands neutral within 500 ms plus one period, then
+#    latches the failsafe; kill -9 of the target: the plant's fins go neutral within 500 ms
+cat >"$T/kill.sh" <<EOS
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+'$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 8 --stats "$T/kill-stats.json" --duration 5 -q & tp=\$!
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 8 \
+    --out "$T/kill.csv" -q & pp=\$!
+sleep 2; kill -9 \$pp; wait \$tp; echo \$? >"$T/kill-target.rc"
+'$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 9 -q & tp=\$!
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 9 \
+    --duration 4 --out "$T/kill2.csv" -q & pp=\$!
+sleep 2; kill -9 \$tp; wait \$pp; echo \$? >"$T/kill-plant.rc"
+EOS
+$NS sh "$T/kill.sh"
+[ "$(cat "$T/kill-target.rc")" = 0 ] && ok || bad "target exit $(cat "$T/kill-target.rc") after the plant was killed"
+fn=$(grep -o '"first_neutral_after_ms": [0-9.]*' "$T/kill-stats.json" | awk '{print $2}')
+# the watchdog runs once per 10 ms cycle: 500 ms, plus up to one period, plus the cycle's
+# wake-up latency (allowed 2 ms here; its p99 on this VM is well below 1 ms)
+awk -v a="$fn" 'BEGIN{exit !(a >= 500 && a <= 512)}' && ok || bad "neutral after $fn ms (want 500..512)"
+grep -q '"failsafe_latched": true' "$T/kill-stats.json" && ok || bad "failsafe not latched 3 s after the plant died"
+echo "faults: plant killed: the target commanded neutral after $fn ms and latched its failsafe"
+[ "$(cat "$T/kill-plant.rc")" = 0 ] && ok || bad "plant exit $(cat "$T/kill-plant.rc") after the target was killed"
+# the last command the plant heard, then neutral (rudder, elevator 0, thrust X_prop) 0.51 s later
+# (closed-loop commands change every cycle: the last two changes are the target's last command
+# and the switch to neutral)
+res=$(awk -F, 'NR > 1 { if ($17 != prev) { before = last; last = $1; prev = $17 }; r = $17; e = $18; th = $19 }
+    END { printf "%s %s %s", before, last, (r == 0 && e == 0 && th == 3.86) ? "neutral" : "not-neutral" }' "$T/kill2.csv")
+set -- $res
+awk -v a="$1" -v b="$2" 'BEGIN{exit !(b - a >= 0.49 && b - a <= 0.52)}' && [ "$3" = neutral ] && ok ||
+    bad "plant: last command at $1 s, then $2 s, ends $3"
+echo "faults: target killed: the plant went neutral $(awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", b - a}') s after its last command"
+
 echo "faults: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
