@@ -65,17 +65,14 @@ static struct {
     int cmd_len;
     int64_t publish_errors;
     long minflt, majflt; /* page faults during the loop (getrusage before and after it) */
-    /* safe behaviour on a lost link */
-    int64_t last_state_ns; /* monotonic time of the last accepted state, 0 none yet */
-    int64_t neutral_after_ns, failsafe_after_ns;
-    int neutral;     /* commanding neutral (state missing longer than neutral_after) */
-    int failsafe;    /* latched: neutral until re-armed */
-    int auto_rearm;  /* re-arm by itself once states flow again (simulation) */
-    double fin_rate; /* neutral: fins move to zero at this rate [rad/s] */
-    double last_rudder, last_elevator, last_thrust, neutral_thrust;
-    uint64_t neutral_events, failsafe_events;
-    double first_neutral_ms; /* state age when neutral was first commanded [ms], -1 never */
-    int64_t last_seq_seen;
+    /* safe behaviour on a lost link or overload (link.c: safety_t) */
+    safety_t safe;
+    int auto_rearm;    /* re-arm when a restarted plant is accepted (simulation) */
+    int rearm_request; /* an AUV_RUN re-arm message arrived */
+    int returning;     /* leaving neutral: the fins move at a bounded rate to the law */
+    double fin_rate;   /* neutral and return: fin rate limit [rad/s] */
+    double last_rudder, last_elevator, neutral_thrust; /* last command sent [rad, rad, N] */
+    int64_t max_age_used_us; /* oldest state the law was run on (now - its stamp) [us] */
     uint64_t run_decode_errors;
 } g;
 
@@ -100,6 +97,8 @@ static void on_run(const lcm_recv_buf_t *rb, const char *ch, void *user)
     }
     if ((g.run_id == 0 || m.run_id == g.run_id) && m.event == 2)
         g.run_over = 1;
+    if ((g.run_id == 0 || m.run_id == g.run_id) && m.event == 3)
+        g.rearm_request = 1; /* an explicit re-arm of a latched failsafe */
 }
 
 /* Seals (CRC-32 in the last field) and publishes an encoded message. */
@@ -114,6 +113,9 @@ static void publish(const char *channel, uint8_t *buf, int len)
 /* One control step for state s: reference, controller, reference and command messages. */
 static void answer(const auv_state_t *s)
 {
+    const int64_t age = time_now_us() - s->utime;
+    if (age > g.max_age_used_us)
+        g.max_age_used_us = age;
     double x[MODEL_NX];
     for (int i = 0; i < 6; i++) {
         x[i] = s->eta[i];
@@ -126,24 +128,21 @@ static void answer(const auv_state_t *s)
     ctrl_out_t o;
     refgen_step(&g.ref, s->t, dt, &r);
     ctrl_step(&g.ctrl, &r, x, dt, &o);
-    if (g.neutral || g.failsafe) {
-        /* coming back from neutral: no fin jump, the same bounded rate towards the law */
-        const double m = g.fin_rate * dt;
-        o.rudder = g.last_rudder + fmax(-m, fmin(m, o.rudder - g.last_rudder));
-        o.elevator = g.last_elevator + fmax(-m, fmin(m, o.elevator - g.last_elevator));
-        if (g.failsafe) { /* latched: neutral whatever the law says */
-            o.rudder = g.last_rudder + fmax(-m, fmin(m, -g.last_rudder));
-            o.elevator = g.last_elevator + fmax(-m, fmin(m, -g.last_elevator));
-            o.thrust = g.neutral_thrust;
-            o.flags |= CTRL_FAILSAFE;
-        } else if (fabs(o.rudder - g.last_rudder) < 1e-12 &&
-                   fabs(o.elevator - g.last_elevator) < 1e-12) {
-            g.neutral = 0;
-        }
+    const double m = g.fin_rate * dt;
+    if (g.safe.failsafe) { /* latched: neutral at a bounded rate, whatever the law says */
+        o.rudder = g.last_rudder + fmax(-m, fmin(m, -g.last_rudder));
+        o.elevator = g.last_elevator + fmax(-m, fmin(m, -g.last_elevator));
+        o.thrust = g.neutral_thrust;
+        o.flags |= CTRL_FAILSAFE;
+    } else if (g.returning) { /* back from neutral or a restart: no fin jump */
+        const double rr = g.last_rudder + fmax(-m, fmin(m, o.rudder - g.last_rudder));
+        const double ee = g.last_elevator + fmax(-m, fmin(m, o.elevator - g.last_elevator));
+        g.returning = !(rr == o.rudder && ee == o.elevator);
+        o.rudder = rr;
+        o.elevator = ee;
     }
     g.last_rudder = o.rudder;
     g.last_elevator = o.elevator;
-    g.last_thrust = o.thrust;
     const int64_t now = time_now_us();
     auv_reference_t rm = {now, g.run_id, s->seq, r.psi_d, r.r_d, r.z_d, r.theta_d, o.theta_cmd, 0};
     publish("AUV_REFERENCE", g.ref_buf,
@@ -155,26 +154,10 @@ static void answer(const auv_state_t *s)
     g.last_seq = s->seq;
 }
 
-/* The state has been missing for `age`: hold, then neutral at a bounded rate, then a latched
- * failsafe. Called once per cycle that found no new state. */
-static void watchdog(int64_t now_ns)
+/* No usable state this cycle and safety says neutral (or failsafe): fins to zero at a bounded
+ * rate, thrust to its nominal value. */
+static void publish_neutral(void)
 {
-    if (g.last_state_ns == 0)
-        return; /* nothing to answer yet */
-    const int64_t age = now_ns - g.last_state_ns;
-    if (age < g.neutral_after_ns && !g.failsafe)
-        return; /* hold: the plant keeps the last command */
-    if (!g.neutral) {
-        g.neutral = 1;
-        g.neutral_events++;
-        if (g.first_neutral_ms < 0)
-            g.first_neutral_ms = (double)age / 1e6;
-        ctrl_reset(&g.ctrl); /* a bumpless restart when states come back */
-    }
-    if (!g.failsafe && age >= g.failsafe_after_ns) {
-        g.failsafe = 1;
-        g.failsafe_events++;
-    }
     const double m = g.fin_rate * g.period;
     g.last_rudder += fmax(-m, fmin(m, -g.last_rudder));
     g.last_elevator += fmax(-m, fmin(m, -g.last_elevator));
@@ -187,10 +170,11 @@ static void watchdog(int64_t now_ns)
                         g.last_rudder,
                         g.last_elevator,
                         g.neutral_thrust,
-                        (int32_t)(CTRL_FAILSAFE),
+                        (int32_t)CTRL_FAILSAFE,
                         0};
     g.cmd_len = auv_fin_cmd_t_encode(g.cmd_buf, 0, (int)sizeof g.cmd_buf, &cm);
     publish("AUV_FIN_CMD", g.cmd_buf, g.cmd_len);
+    g.returning = 1; /* and when the law resumes, it resumes at the bounded rate */
 }
 
 static void publish_status(int realtime, int locked)
@@ -227,15 +211,30 @@ static void loop_periodic(int fd, int realtime, int locked, double max_s)
         rt_hist_add(&g.wake, wake - g.sched.next_ns);
         drain(fd);
         auv_state_t s;
-        if (mailbox_take(&g.mb, &s)) {
-            if (g.failsafe && g.auto_rearm && g.mb.restarted)
-                g.failsafe = 0; /* simulation: a restarted plant re-arms */
-            g.mb.restarted = 0;
-            g.last_state_ns = wake;
-            answer(&s);
+        const int took = mailbox_take(&g.mb, &s);
+        if (took) {
+            safety_state(&g.safe, wake);
+            if (g.mb.restarted) { /* a new plant: no fin jump, and re-arm in simulation */
+                g.returning = 1;
+                ctrl_reset(&g.ctrl);
+                if (g.auto_rearm)
+                    safety_rearm(&g.safe);
+                g.mb.restarted = 0;
+            }
         } else {
             g.cnt.stale_cycles++;
-            watchdog(wake);
+        }
+        if (g.rearm_request) {
+            safety_rearm(&g.safe);
+            g.rearm_request = 0;
+        }
+        const int was_neutral = g.safe.neutral;
+        if (safety_tick(&g.safe, wake, g.sched.overruns) && !took) {
+            if (!was_neutral)
+                ctrl_reset(&g.ctrl); /* a bumpless restart when states come back */
+            publish_neutral();
+        } else if (took) {
+            answer(&s);
         }
         const int64_t done = time_mono_ns();
         rt_hist_add(&g.compute, done - wake);
@@ -304,15 +303,17 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
         fprintf(f, "%s\"%s\": %llu", i ? ", " : "", mb_class_names[i],
                 (unsigned long long)g.mb.count[i]);
     fprintf(f,
-            "},\n  \"neutral_events\": %llu,\n  \"first_neutral_after_ms\": %.1f,\n"
+            "},\n  \"max_state_age_used_ms\": %.3f,\n"
+            "  \"neutral_events\": %llu,\n  \"first_neutral_after_ms\": %.1f,\n"
             "  \"failsafe_events\": %llu,\n  \"failsafe_latched\": %s,\n"
             "  \"conflict_alarm\": %s,\n  \"publish_errors\": %lld,\n"
             "  \"page_faults_in_loop\": {\"minor\": %ld, \"major\": %ld},\n"
             "  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
-            (unsigned long long)g.neutral_events, g.first_neutral_ms,
-            (unsigned long long)g.failsafe_events, g.failsafe ? "true" : "false",
-            g.mb.conflict ? "true" : "false", (long long)g.publish_errors, g.minflt, g.majflt,
-            rt->fifo ? "true" : "false", rt->locked ? "true" : "false");
+            (double)g.max_age_used_us / 1000.0, (unsigned long long)g.safe.neutral_events,
+            g.safe.first_neutral_ms, (unsigned long long)g.safe.failsafe_events,
+            g.safe.failsafe ? "true" : "false", g.mb.conflict ? "true" : "false",
+            (long long)g.publish_errors, g.minflt, g.majflt, rt->fifo ? "true" : "false",
+            rt->locked ? "true" : "false");
     if (fclose(f) != 0) {
         log_error("writing %s failed: %s", path, strerror(errno));
         return -1;
@@ -368,7 +369,11 @@ static void usage(FILE *f)
           "  --max-age S         refuse states stamped more than S s ago (default 1; 0: off)\n"
           "  --neutral-after S   state missing longer: fins to neutral at 10 deg/s (default 0.5)\n"
           "  --failsafe-after S  state missing longer: latched failsafe (default 2)\n"
-          "  --auto-rearm        a restarted plant re-arms the failsafe (simulation only)\n"
+          "  --overrun-limit N   latch the failsafe after N overruns past the grace period\n"
+          "                      (default 0: off)\n"
+          "  --grace S           start-up time in which overruns do not count (default 5)\n"
+          "  --auto-rearm        a restarted plant re-arms the failsafe (simulation only);\n"
+          "                      otherwise an AUV_RUN message with event 3 re-arms it\n"
           "  --stats FILE.json   write loop statistics on exit\n"
           "  --hist FILE.csv     write the wake-up and compute histograms (1 us bins) on exit\n"
           "  --set DOC.KEY=VALUE override a config value (controller, scenario, vehicle,\n"
@@ -405,13 +410,16 @@ int main(int argc, char **argv)
                                          {"neutral-after", required_argument, NULL, 'N'},
                                          {"failsafe-after", required_argument, NULL, 'F'},
                                          {"auto-rearm", no_argument, NULL, 'a'},
+                                         {"overrun-limit", required_argument, NULL, 'O'},
+                                         {"grace", required_argument, NULL, 'G'},
                                          {NULL, 0, NULL, 0}};
     static cfg_overrides_t ovr;
     const char *cfile = NULL, *sfile = NULL, *vfile = NULL, *pfile = NULL, *spfile = NULL;
     const char *url = NULL, *stats = NULL, *hist = NULL;
     char vb[512], pb[512], sb[512];
     int lockstep = 0, quiet = 0, c;
-    double max_s = 0.0, max_age = 1.0, neutral_after = 0.5, failsafe_after = 2.0;
+    double max_s = 0.0, max_age = 1.0, neutral_after = 0.5, failsafe_after = 2.0, grace = 5.0;
+    unsigned long overrun_limit = 0;
     rt_opts_t ro = {80, -1, 0, 256 * 1024};
     cfg_error_t err;
 
@@ -494,6 +502,20 @@ int main(int argc, char **argv)
         case 'a':
             g.auto_rearm = 1;
             break;
+        case 'O':
+            overrun_limit = strtoul(optarg, &end, 10);
+            if (*end != '\0' || optarg[0] == '-') {
+                log_error("--overrun-limit: expected a whole number >= 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
+        case 'G':
+            grace = strtod(optarg, &end);
+            if (*end != '\0' || !(grace >= 0)) {
+                log_error("--grace: expected seconds >= 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
         case 'A':
             max_age = strtod(optarg, &end);
             if (*end != '\0' || !(max_age >= 0)) {
@@ -551,11 +573,9 @@ int main(int argc, char **argv)
     const double U = model_trim_speed(&vehicle);
     refgen_init(&g.ref, &g.scn, x0[MX_PSI], x0[MX_Z], U, isnan(sp.u_d) ? U : sp.u_d);
     mailbox_init(&g.mb, g.run_id);
-    g.neutral_after_ns = (int64_t)(neutral_after * 1e9);
-    g.failsafe_after_ns = (int64_t)(failsafe_after * 1e9);
+    safety_init(&g.safe, time_mono_ns(), neutral_after, failsafe_after, overrun_limit, grace);
     g.fin_rate = 10.0 * 3.14159265358979323846 / 180.0; /* neutral: fins to zero at 10 deg/s */
     g.neutral_thrust = vehicle.prop.X_prop;
-    g.first_neutral_ms = -1.0;
     g.mb.max_age_us = (int64_t)(max_age * 1e6);
     rt_hist_reset(&g.wake);
     rt_hist_reset(&g.compute);

@@ -94,5 +94,25 @@ awk -v a="$1" -v b="$2" 'BEGIN{exit !(b - a >= 0.49 && b - a <= 0.52)}' && [ "$3
     bad "plant: last command at $1 s, then $2 s, ends $3"
 echo "faults: target killed: the plant went neutral $(awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", b - a}') s after its last command"
 
+# 4. a 200 ms stall of the target (SIGSTOP, SIGCONT): one overrun event, no burst of catch-up
+#    cycles, and the first state used afterwards at most one period plus 1 ms old
+cat >"$T/stall.sh" <<EOS
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+'$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 10 --max-age 0.011 --stats "$T/stall-stats.json" -q & tp=\$!
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 10 \
+    --duration 4 --out /dev/null -q & pp=\$!
+sleep 2; kill -STOP \$tp; sleep 0.2; kill -CONT \$tp
+wait \$pp; wait \$tp
+EOS
+$NS sh "$T/stall.sh"
+ev=$(grep -o '"overrun_events": [0-9]*' "$T/stall-stats.json" | awk '{print $2}')
+ovr=$(grep -o '"overruns": [0-9]*' "$T/stall-stats.json" | awk '{print $2}')
+age=$(grep -o '"max_state_age_used_ms": [0-9.]*' "$T/stall-stats.json" | awk '{print $2}')
+[ "$ev" = 1 ] && ok || bad "stall: $ev overrun events (want 1)"
+awk -v a="$ovr" 'BEGIN{exit !(a >= 18 && a <= 22)}' && ok || bad "stall: $ovr periods skipped (want about 20)"
+awk -v a="$age" 'BEGIN{exit !(a <= 11)}' && ok || bad "stall: a state $age ms old was used"
+echo "faults: 200 ms stall: $ev overrun event, $ovr periods skipped, oldest state used $age ms"
+
 echo "faults: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

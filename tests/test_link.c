@@ -205,6 +205,46 @@ START_TEST(every_rejection_is_classified)
 }
 END_TEST
 
+START_TEST(safety_goes_neutral_then_failsafe_on_a_fake_clock)
+{
+    safety_t f;
+    safety_init(&f, 0, 0.5, 2.0, 0, 5.0);
+    ck_assert_int_eq(safety_tick(&f, 100 * MS, 0), 0); /* no state yet: nothing to guard */
+    safety_state(&f, 1000 * MS);
+    ck_assert_int_eq(safety_tick(&f, 1490 * MS, 0), 0); /* 490 ms: hold */
+    ck_assert_int_eq(safety_tick(&f, 1500 * MS, 0), 1); /* 500 ms: neutral */
+    ck_assert_double_eq(f.first_neutral_ms, 500.0);
+    ck_assert_int_eq(f.failsafe, 0);
+    safety_state(&f, 1600 * MS); /* states come back before the failsafe: law again */
+    ck_assert_int_eq(safety_tick(&f, 1610 * MS, 0), 0);
+    ck_assert_uint_eq(f.neutral_events, 1);
+    ck_assert_int_eq(safety_tick(&f, 3600 * MS, 0), 1); /* 2 s: latched */
+    ck_assert_int_eq(f.failsafe, 1);
+    safety_state(&f, 3700 * MS);
+    ck_assert_int_eq(safety_tick(&f, 3710 * MS, 0), 1); /* latched despite fresh states */
+    safety_rearm(&f);
+    ck_assert_int_eq(safety_tick(&f, 3720 * MS, 0), 0);
+    ck_assert_uint_eq(f.failsafe_events, 1);
+}
+END_TEST
+
+START_TEST(safety_latches_at_the_overrun_limit_after_grace)
+{
+    safety_t f;
+    safety_init(&f, 0, 0.5, 2.0, 3, 5.0);
+    safety_state(&f, 0);
+    for (int64_t t = 0; t < 5000 * MS; t += 10 * MS) {
+        safety_state(&f, t);
+        ck_assert_int_eq(safety_tick(&f, t, 100), 0); /* start-up overruns do not count */
+    }
+    safety_state(&f, 5000 * MS);
+    ck_assert_int_eq(safety_tick(&f, 5000 * MS, 100), 0); /* the grace ends with 100 */
+    ck_assert_int_eq(safety_tick(&f, 5010 * MS, 102), 0); /* 2 more */
+    ck_assert_int_eq(safety_tick(&f, 5020 * MS, 103), 1); /* the third: latched */
+    ck_assert_int_eq(f.failsafe, 1);
+}
+END_TEST
+
 Suite *link_suite(void)
 {
     Suite *s = suite_create("link");
@@ -214,6 +254,8 @@ Suite *link_suite(void)
     tcase_add_test(tc, histogram_overflow_keeps_the_maximum);
     tcase_add_test(tc, mailbox_keeps_the_newest_of_a_burst);
     tcase_add_test(tc, every_rejection_is_classified);
+    tcase_add_test(tc, safety_goes_neutral_then_failsafe_on_a_fake_clock);
+    tcase_add_test(tc, safety_latches_at_the_overrun_limit_after_grace);
     suite_add_tcase(s, tc);
     return s;
 }
