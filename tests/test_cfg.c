@@ -5,7 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <time.h>
+
 #include "cfg.h"
+#include "ctrl_cfg.h"
+#include "reference.h"
+#include "rng.h"
 #include "disturbance.h"
 #include "openloop.h"
 #include "plant.h"
@@ -171,9 +176,9 @@ static void list_bad_files(void)
     qsort(bad_files, (size_t)n_bad, sizeof bad_files[0], cmp_str);
 }
 
-START_TEST(bad_file_corpus_has_at_least_20_files)
+START_TEST(bad_file_corpus_has_at_least_50_files)
 {
-    ck_assert_int_ge(n_bad, 20);
+    ck_assert_int_ge(n_bad, 50);
 }
 END_TEST
 
@@ -199,6 +204,9 @@ START_TEST(bad_file_is_rejected_at_its_location)
         maneuver_t m;
         dist_params_t d;
         plant_settings_t p;
+        ctrl_config_t c;
+        scenario_t s;
+        speed_params_t sp;
     } out;
     if (strcmp(schema_name, "vehicle") == 0)
         schema = &vehicle_schema;
@@ -208,15 +216,113 @@ START_TEST(bad_file_is_rejected_at_its_location)
         schema = &dist_schema;
     else if (strcmp(schema_name, "plant") == 0)
         schema = &plant_settings_schema;
+    else if (strcmp(schema_name, "controller") == 0)
+        schema = &ctrl_schema;
+    else if (strcmp(schema_name, "scenario") == 0)
+        schema = &scenario_schema;
+    else if (strcmp(schema_name, "speed") == 0)
+        schema = &speed_schema;
     ck_assert_msg(schema != NULL, "%s: unknown schema '%s'", path, schema_name);
     cfg_error_t err;
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
     const int rc = cfg_load_file(path, schema_name, schema, &out, NULL, &err);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    const double ms =
+        (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) / 1e6;
+    ck_assert_msg(ms < 10.0, "%s: rejected after %.1f ms (limit 10 ms)", path, ms);
     ck_assert_msg(rc != 0, "%s: was accepted", path);
     char want[800];
     snprintf(want, sizeof want, "%s:%s", path, expect);
     ck_assert_msg(strncmp(err.msg, want, strlen(want)) == 0, "%s:\n  got:  %s\n  want: %s...", path,
                   err.msg, want);
     ck_assert_msg(strchr(err.msg, '\n') == NULL, "%s: message must be one line", path);
+}
+END_TEST
+
+/* Seeded mutations of the shipped configs: every load must end in success or in one located
+ * message, never in a crash (Check runs this in its own process and reports a crash). */
+START_TEST(mutated_configs_never_crash_the_loader)
+{
+    static const struct {
+        const char *path, *doc;
+        const cfg_schema_t *schema;
+    } base[] = {
+        {CONFIG_DIR "/vehicle/remus100.yaml", "vehicle", &vehicle_schema},
+        {CONFIG_DIR "/scenario/scenario-2.yaml", "scenario", &scenario_schema},
+        {CONFIG_DIR "/controller/fpdc.yaml", "controller", &ctrl_schema},
+        {CONFIG_DIR "/plant.yaml", "plant", &plant_settings_schema},
+    };
+    static const char punct[] = ":-[]{},&*!|>'\"%@`#\n\t ?";
+    static char orig[4][16384], buf[32768];
+    size_t len[4];
+    for (int b = 0; b < 4; b++) {
+        FILE *f = fopen(base[b].path, "rb");
+        ck_assert_ptr_nonnull(f);
+        len[b] = fread(orig[b], 1, sizeof orig[b], f);
+        fclose(f);
+    }
+    static union {
+        model_params_t v;
+        scenario_t s;
+        ctrl_config_t c;
+        plant_settings_t p;
+    } out;
+    rng_t r;
+    rng_seed(&r, 2026);
+    long ok = 0, rejected = 0;
+    for (int i = 0; i < 100000; i++) {
+        const int b = i % 4;
+        size_t n = len[b];
+        memcpy(buf, orig[b], n);
+        const int edits = 1 + (int)(rng_uniform(&r) * 4);
+        for (int e = 0; e < edits && n > 2; e++) {
+            const size_t at = (size_t)(rng_uniform(&r) * (double)n);
+            switch ((int)(rng_uniform(&r) * 5)) {
+            case 0: /* flip a byte */
+                buf[at] = (char)(rng_next(&r) & 0xff);
+                break;
+            case 1: /* delete a run */
+            {
+                const size_t k = 1 + (size_t)(rng_uniform(&r) * 8);
+                if (at + k < n) {
+                    memmove(buf + at, buf + at + k, n - at - k);
+                    n -= k;
+                }
+            } break;
+            case 2: /* insert YAML punctuation */
+                if (n + 1 < sizeof buf) {
+                    memmove(buf + at + 1, buf + at, n - at);
+                    buf[at] = punct[(size_t)(rng_uniform(&r) * (sizeof punct - 1))];
+                    n++;
+                }
+                break;
+            case 3: /* duplicate a run (keys, lines) */
+            {
+                const size_t k = 1 + (size_t)(rng_uniform(&r) * 40);
+                if (at + k < n && n + k < sizeof buf) {
+                    memmove(buf + at + k, buf + at, n - at);
+                    n += k;
+                }
+            } break;
+            default: /* cut the file short */
+                n = at;
+            }
+        }
+        cfg_error_t err;
+        err.msg[0] = '\0';
+        const int rc =
+            cfg_load_string("fuzz.yaml", buf, n, base[b].doc, base[b].schema, &out, NULL, &err);
+        if (rc == 0) {
+            ok++;
+        } else {
+            rejected++;
+            ck_assert_msg(strncmp(err.msg, "fuzz.yaml:", 10) == 0 && strchr(err.msg, '\n') == NULL,
+                          "mutation %d: message '%s'", i, err.msg);
+        }
+    }
+    ck_assert_int_eq(ok + rejected, 100000);
+    ck_assert_int_gt(rejected, 50000);
 }
 END_TEST
 
@@ -230,9 +336,11 @@ Suite *cfg_suite(void)
     tcase_add_test(tc, failed_load_leaves_no_partial_config);
     tcase_add_test(tc, validator_runs_on_a_struct_literal);
     tcase_add_test(tc, oversized_file_is_refused_before_parsing);
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, mutated_configs_never_crash_the_loader);
     suite_add_tcase(s, tc);
     TCase *bad = tcase_create("bad files");
-    tcase_add_test(bad, bad_file_corpus_has_at_least_20_files);
+    tcase_add_test(bad, bad_file_corpus_has_at_least_50_files);
     list_bad_files();
     tcase_add_loop_test(bad, bad_file_is_rejected_at_its_location, 0, n_bad);
     suite_add_tcase(s, bad);
