@@ -76,7 +76,7 @@ TEST_BIN   := $(B)/tests/run-tests
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthread
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
-        pil spy
+        pil spy valgrind
 all: $(BINS) $(TEST_BIN) $(JAR)
 
 $(B)/obj/%.o: %.c | $(LCM_H)
@@ -172,7 +172,7 @@ check:
 check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/packet-suite
 	cd tests && ../$(TEST_BIN)
 	tests/cli_test.sh $(B)/bin
-	tests/pil_test.sh $(B)/bin
+	AUV_SAN=$(SAN) tests/pil_test.sh $(B)/bin
 	tests/faults_test.sh $(B)/bin
 	tests/demo_test.sh $(B)/bin
 
@@ -200,6 +200,10 @@ pil:
 spy: $(JAR) $(BINS)
 	tools/spy.sh $(B)/bin
 
+# valgrind on short plant, target and auv-sim runs (CI runs it; make check SAN=1 too)
+valgrind: $(BINS)
+	tests/valgrind_test.sh $(B)/bin
+
 deps:
 	tools/deps.sh
 
@@ -217,6 +221,6 @@ format-check:
 	clang-format --dry-run -Werror $(FORMAT_FILES)
 
 clean:
-	rm -rf $(B)
+	rm -rf $(B) build-san
 
 -include $(shell find $(B)/obj -name '*.d' 2>/dev/null)

@@ -62,9 +62,16 @@ run_counted() { # duration
             --out /dev/null -q
         wait \$tp"
 }
+if [ "${AUV_SAN:-}" = 1 ]; then
+    # ASan has its own allocator, which an LD_PRELOAD counter cannot sit under: this check
+    # runs in the ordinary build (make check), not under the sanitizers (make check SAN=1)
+    echo "pil: allocation count skipped under AddressSanitizer"
+    a=1 b=1
+else
 run_counted 5 && run_counted 40 && ok || bad "allocation-counted runs failed"
 a=$(cat "$T/mc.5" 2>/dev/null || echo 0)
 b=$(cat "$T/mc.40" 2>/dev/null || echo 0)
+fi
 # start-up (the plant's handshake resends before the target listens) varies by a few
 # allocations from run to run; one allocation per cycle would add 3500
 [ "$a" -gt 0 ] && [ "$b" -le $((a + 50)) ] && ok ||
