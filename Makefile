@@ -76,7 +76,7 @@ TEST_BIN   := $(B)/tests/run-tests
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthread
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
-        pil spy valgrind
+        pil spy valgrind fuzz
 all: $(BINS) $(TEST_BIN) $(JAR)
 
 $(B)/obj/%.o: %.c | $(LCM_H)
@@ -203,6 +203,32 @@ spy: $(JAR) $(BINS)
 # valgrind on short plant, target and auv-sim runs (CI runs it; make check SAN=1 too)
 valgrind: $(BINS)
 	tests/valgrind_test.sh $(B)/bin
+
+# libFuzzer targets for the config loader and the state receive path (clang-14, ASan, UBSan);
+# each runs FUZZ_SECONDS on a copy of its committed corpus (tests/fuzz/corpus/)
+FUZZ_CC      ?= clang-14
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS   := -g -O1 -fsanitize=fuzzer,address,undefined $(STD) $(INC) $(DEFS)
+FUZZ_CFG_SRC := tests/fuzz/fuzz_cfg.c common/cfg.c common/log.c common/rng.c plant/vehicle_cfg.c \
+                plant/model.c plant/plant_cfg.c plant/disturbance.c plant/noise.c \
+                target/ctrl_cfg.c target/reference.c
+FUZZ_MSG_SRC := tests/fuzz/fuzz_msg.c target/link.c target/rt.c common/seal.c \
+                $(LCMGEN)/auv_state_t.c
+$(B)/fuzz/fuzz-cfg: $(FUZZ_CFG_SRC)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ $^ $(LAPACK_LIBS) -lyaml -lm
+$(B)/fuzz/fuzz-msg: $(FUZZ_MSG_SRC) $(LCM_H)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -Wno-pedantic -o $@ $(FUZZ_MSG_SRC) -lz -lm
+fuzz: $(B)/fuzz/fuzz-cfg $(B)/fuzz/fuzz-msg
+	@for t in cfg msg; do \
+	    rm -rf $(B)/fuzz/corpus-$$t && cp -r tests/fuzz/corpus/$$t $(B)/fuzz/corpus-$$t; \
+	    echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	    $(B)/fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=10 \
+	        -print_final_stats=1 $(B)/fuzz/corpus-$$t 2>$(B)/fuzz/$$t.log || \
+	        { tail -40 $(B)/fuzz/$$t.log; exit 1; }; \
+	    grep -E '^stat::number_of_executed_units|^stat::peak_rss' $(B)/fuzz/$$t.log | sed "s/^/  $$t: /"; \
+	done
 
 deps:
 	tools/deps.sh

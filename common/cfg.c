@@ -99,13 +99,27 @@ static void set_err(cfg_error_t *err, const char *src, int line, int col, const 
 static void set_err(cfg_error_t *err, const char *src, int line, int col, const char *path,
                     const char *fmt, ...)
 {
-    char reason[CFG_ERR_MAX / 2];
+    char reason[CFG_ERR_MAX / 2], raw[CFG_ERR_MAX];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(reason, sizeof reason, fmt, ap);
     va_end(ap);
-    snprintf(err->msg, sizeof err->msg, "%s:%d:%d: %s: %s", src, line, col,
+    snprintf(raw, sizeof raw, "%s:%d:%d: %s: %s", src, line, col,
              (path != NULL && path[0] != '\0') ? path : "(document)", reason);
+    /* one line, always: values and keys are quoted as they were written, and a multi-line
+     * scalar or a control character must not break the message (found by fuzzing) */
+    size_t o = 0;
+    for (const unsigned char *c = (const unsigned char *)raw; *c && o + 5 < sizeof err->msg; c++) {
+        if (*c == '\n' || *c == '\t' || *c == '\r') {
+            err->msg[o++] = '\\';
+            err->msg[o++] = *c == '\n' ? 'n' : *c == '\t' ? 't' : 'r';
+        } else if (*c < 0x20 || *c == 0x7f) {
+            o += (size_t)snprintf(err->msg + o, sizeof err->msg - o, "\\x%02x", *c);
+        } else {
+            err->msg[o++] = (char)*c;
+        }
+    }
+    err->msg[o] = '\0';
 }
 
 /* Key paths are bounded; a path that does not fit ends in "..." rather than being cut
