@@ -1,5 +1,5 @@
 # schema: scenario
-# expect: 6:37: scenario.depth.0.kind: expected one of step, ramp, sine, got 's\n\ntep'
+# expect: 6:26: scenario.depth.0.kind: expected one of step, ramp, sine, got 's\n\ntep'
 name: x
 duration: 10
 heading: [{start: 0, kind: step, value_deg: 1}]
