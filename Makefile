@@ -110,7 +110,7 @@ $(LIB_PLANT): $(call obj,$(PLANT_SRC))
 $(LIB_CTRL): $(call obj,$(CTRL_SRC))
 $(LIB_TOOLS): $(call obj,$(TOOLLIB_SRC))
 $(LIB_RT): $(call obj,$(RT_SRC))
-$(LIB_LCMT): $(LCM_OBJ)
+$(LIB_LCMT): $(LCM_OBJ) $(call obj,common/lcm_retry.c)
 $(LIBS) $(LIB_RT) $(LIB_LCMT):
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^

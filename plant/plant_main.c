@@ -25,6 +25,7 @@
 #include "auv_state_t.h"
 #include "cfg.h"
 #include "closedloop.h"
+#include "lcm_retry.h"
 #include "log.h"
 #include "metrics.h"
 #include "paths.h"
@@ -155,6 +156,7 @@ static void usage(FILE *f)
           "  --vehicle FILE      (default config/vehicle/remus100.yaml)\n"
           "  --plant FILE        integrator and sample period (default config/plant.yaml)\n"
           "  --lcm-url URL       LCM provider (default: LCM_DEFAULT_URL or LCM's default)\n"
+          "  --lcm-wait S        retry lcm_create with back-off for up to S s (default 30)\n"
           "  --run-id N          run id carried by every message (default 1)\n"
           "  --lockstep          wait for the command of each state (deterministic)\n"
           "  --timeout S         lockstep: give up when no command comes for S s (default 10)\n"
@@ -178,6 +180,7 @@ int main(int argc, char **argv)
                                          {"vehicle", required_argument, NULL, 'v'},
                                          {"plant", required_argument, NULL, 'p'},
                                          {"lcm-url", required_argument, NULL, 'l'},
+                                         {"lcm-wait", required_argument, NULL, 'W'},
                                          {"run-id", required_argument, NULL, 'r'},
                                          {"lockstep", no_argument, NULL, 'L'},
                                          {"timeout", required_argument, NULL, 'T'},
@@ -196,7 +199,7 @@ int main(int argc, char **argv)
     const char *metrics_file = NULL, *duration = NULL, *label = "pil";
     char vb[512], pb[512], arg[64];
     int lockstep = 0, quiet = 0, c;
-    double timeout = 10.0, neutral_after = 0.5;
+    double timeout = 10.0, neutral_after = 0.5, lcm_wait = 30.0;
     cfg_error_t err;
     g.run_id = 1;
 
@@ -215,6 +218,13 @@ int main(int argc, char **argv)
             break;
         case 'l':
             url = optarg;
+            break;
+        case 'W':
+            lcm_wait = strtod(optarg, &end);
+            if (*end != '\0' || !(lcm_wait >= 0)) {
+                log_error("--lcm-wait: expected seconds >= 0, got '%s'", optarg);
+                return 2;
+            }
             break;
         case 'r':
             g.run_id = strtoll(optarg, &end, 10);
@@ -306,10 +316,13 @@ int main(int argc, char **argv)
     run_initial_state(&scn.initial, &vehicle, x0);
     if (plant_init(&plant, &vehicle, &set, &scn.plant, 0.0, x0) != 0)
         return 1;
-    lcm_t *lcm = lcm_create(url);
+    struct sigaction sa0;
+    memset(&sa0, 0, sizeof sa0);
+    sa0.sa_handler = on_signal;
+    sigaction(SIGINT, &sa0, NULL);
+    sigaction(SIGTERM, &sa0, NULL);
+    lcm_t *lcm = lcm_create_retry(url, &g_stop, lcm_wait);
     if (lcm == NULL) {
-        log_error("lcm_create(%s) failed: no network for LCM (see README: network namespace)",
-                  url ? url : "default URL");
         plant_free(&plant);
         return 1;
     }

@@ -28,6 +28,7 @@
 #include "cfg.h"
 #include "ctrl.h"
 #include "link.h"
+#include "lcm_retry.h"
 #include "log.h"
 #include "paths.h"
 #include "reference.h"
@@ -359,6 +360,7 @@ static void usage(FILE *f)
           "  --plant FILE        sample period (default config/plant.yaml)\n"
           "  --speed FILE        speed loop (default config/controller/speed.yaml)\n"
           "  --lcm-url URL       LCM provider (default: LCM_DEFAULT_URL or LCM's default)\n"
+          "  --lcm-wait S        retry lcm_create with back-off for up to S s (default 30)\n"
           "  --run-id N          answer only states of run N (default: any)\n"
           "  --lockstep          answer each state as it arrives instead of a periodic loop\n"
           "  --priority N        SCHED_FIFO priority, 1..99 (default 80)\n"
@@ -394,6 +396,7 @@ int main(int argc, char **argv)
                                          {"plant", required_argument, NULL, 'p'},
                                          {"speed", required_argument, NULL, 'u'},
                                          {"lcm-url", required_argument, NULL, 'l'},
+                                         {"lcm-wait", required_argument, NULL, 'W'},
                                          {"run-id", required_argument, NULL, 'r'},
                                          {"lockstep", no_argument, NULL, 'L'},
                                          {"priority", required_argument, NULL, 'P'},
@@ -418,6 +421,7 @@ int main(int argc, char **argv)
     const char *url = NULL, *stats = NULL, *hist = NULL;
     char vb[512], pb[512], sb[512];
     int lockstep = 0, quiet = 0, c;
+    double lcm_wait = 30.0;
     double max_s = 0.0, max_age = 1.0, neutral_after = 0.5, failsafe_after = 2.0, grace = 5.0;
     unsigned long overrun_limit = 0;
     rt_opts_t ro = {80, -1, 0, 256 * 1024};
@@ -444,6 +448,13 @@ int main(int argc, char **argv)
             break;
         case 'l':
             url = optarg;
+            break;
+        case 'W':
+            lcm_wait = strtod(optarg, &end);
+            if (*end != '\0' || !(lcm_wait >= 0)) {
+                log_error("--lcm-wait: expected seconds >= 0, got '%s'", optarg);
+                return 2;
+            }
             break;
         case 'r':
             g.run_id = strtoll(optarg, &end, 10);
@@ -582,12 +593,14 @@ int main(int argc, char **argv)
     g.boot_id = time_random_id();
     g.last_seq = -1;
 
-    g.lcm = lcm_create(url);
-    if (g.lcm == NULL) {
-        log_error("lcm_create(%s) failed: no network for LCM (see README: network namespace)",
-                  url ? url : "default URL");
+    struct sigaction sa0;
+    memset(&sa0, 0, sizeof sa0);
+    sa0.sa_handler = on_signal;
+    sigaction(SIGINT, &sa0, NULL);
+    sigaction(SIGTERM, &sa0, NULL);
+    g.lcm = lcm_create_retry(url, &g_stop, lcm_wait);
+    if (g.lcm == NULL)
         return 1;
-    }
     lcm_subscription_t *ss = lcm_subscribe(g.lcm, "AUV_STATE", on_state, NULL);
     /* LCM keeps 30 messages per subscription and drops the rest; the loop drains every
      * cycle, so a larger queue only means that a burst is counted instead of lost */

@@ -114,5 +114,53 @@ awk -v a="$ovr" 'BEGIN{exit !(a >= 18 && a <= 22)}' && ok || bad "stall: $ovr pe
 awk -v a="$age" 'BEGIN{exit !(a <= 11)}' && ok || bad "stall: a state $age ms old was used"
 echo "faults: 200 ms stall: $ev overrun event, $ovr periods skipped, oldest state used $age ms"
 
+# 5. two PIL runs in one namespace, on the same LCM URL at the same time: neither acts on the
+#    other's messages (run ids), so each still equals its offline run bit for bit
+cat >"$T/two.sh" <<EOS
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+for r in 21 22; do
+    c=smc; [ \$r = 22 ] && c=pid
+    '$BIN/auv-target' --controller config/controller/\$c.yaml --scenario config/scenario/test-case-1.yaml \
+        --lcm-url '$URL' --run-id \$r --lockstep -q &
+done
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 21 \
+    --lockstep --duration 20 --out "$T/two-21.csv" -q &
+p1=\$!
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 22 \
+    --lockstep --duration 20 --out "$T/two-22.csv" -q
+wait \$p1
+wait
+EOS
+$NS sh "$T/two.sh"
+for pair in 21:smc 22:pid; do
+    r=${pair%%:*} c=${pair#*:}
+    "$BIN/auv-sim" --controller config/controller/$c.yaml --scenario config/scenario/test-case-1.yaml \
+        --duration 20 -q --out "$T/two-off-$r.csv"
+    nf=$(head -1 "$T/two-off-$r.csv" | awk -F, '{print NF}')
+    d=$(paste -d, "$T/two-off-$r.csv" "$T/two-$r.csv" | awk -F, -v nf="$nf" 'NR > 1 {
+        for (i = 1; i <= 26; i++) if ($i != $(i + nf)) n++ } END { print n + 0 }')
+    rows=$(($(wc -l <"$T/two-$r.csv") - 1))
+    [ "$rows" -eq 2001 ] && [ "$d" -eq 0 ] && ok || bad "run $r ($c) beside another: $rows rows, $d fields differ"
+done
+
+# 6. started with the network down: no crash, a retry with back-off, then the run goes on
+cat >"$T/down.sh" <<EOS
+'$BIN/auv-target' --controller config/controller/pid.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 31 --lockstep -q 2>"$T/down-target.err" & tp=\$!
+sleep 1
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 31 \
+    --lockstep --duration 2 --out "$T/down.csv" -q
+echo \$? >"$T/down-plant.rc"
+wait \$tp; echo \$? >"$T/down-target.rc"
+EOS
+$NS sh "$T/down.sh" >/dev/null 2>&1
+[ "$(cat "$T/down-target.rc")" = 0 ] && [ "$(cat "$T/down-plant.rc")" = 0 ] &&
+    [ "$(($(wc -l <"$T/down.csv") - 1))" -eq 201 ] && ok ||
+    bad "network down at start: target $(cat "$T/down-target.rc"), plant $(cat "$T/down-plant.rc")"
+grep -q 'retrying with back-off' "$T/down-target.err" && grep -q 'LCM is up after' "$T/down-target.err" &&
+    ok || bad "network down at start: $(cat "$T/down-target.err")"
+echo "faults: network down at start: $(grep -o 'LCM is up after [0-9.]* s' "$T/down-target.err")"
+
 echo "faults: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
