@@ -76,7 +76,7 @@ TEST_BIN   := $(B)/tests/run-tests
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthread
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
-        pil spy valgrind fuzz
+        pil spy valgrind fuzz check-long
 all: $(BINS) $(TEST_BIN) $(JAR)
 
 $(B)/obj/%.o: %.c | $(LCM_H)
@@ -199,6 +199,10 @@ pil:
 
 spy: $(JAR) $(BINS)
 	tools/spy.sh $(B)/bin
+
+# the long tests: packet loss over 3 minutes of real-time PIL (CI runs them)
+check-long: $(BINS)
+	tests/loss_test.sh $(B)/bin
 
 # valgrind on short plant, target and auv-sim runs (CI runs it; make check SAN=1 too)
 valgrind: $(BINS)

@@ -350,6 +350,8 @@ int main(int argc, char **argv)
     const fin_cmd_t neutral = {0.0, 0.0, vehicle.prop.X_prop};
     fin_cmd_t held = neutral;
     plant_sample_t smp;
+    cl_sample_t scratch;
+    size_t nsamples = 0;
     double y[MODEL_NX];
     uint64_t late = 0, missing = 0, cmds_seen = 0, neutral_events = 0;
     int64_t last_cmd_ns = 0;
@@ -423,7 +425,10 @@ int main(int argc, char **argv)
         smp.cmd = held;
         const int ref_ok = g.have_ref && (!lockstep || g.ref.state_seq == k);
         csv_row(out, &smp, ref_ok, g.have_cmd);
-        cl_sample_t *cs = &tr.s[tr.n++];
+        /* the metrics cover the samples that have a reference (in real time the first ones,
+         * before the target answers, have none) */
+        nsamples++;
+        cl_sample_t *cs = ref_ok ? &tr.s[tr.n++] : &scratch;
         memset(cs, 0, sizeof *cs);
         cs->t = t;
         cs->psi = smp.x[MX_PSI];
@@ -470,8 +475,9 @@ int main(int argc, char **argv)
     if (!quiet)
         log_info("%s: %zu samples in %.2f s (%.0f steps/s), %llu commands, %llu late, "
                  "%llu missing, %llu foreign, %llu undecodable, %llu times neutral",
-                 lockstep ? "lockstep" : "paced", tr.n, wall, wall > 0 ? (double)tr.n / wall : 0.0,
-                 (unsigned long long)g.cmds, (unsigned long long)late, (unsigned long long)missing,
+                 lockstep ? "lockstep" : "paced", nsamples, wall,
+                 wall > 0 ? (double)nsamples / wall : 0.0, (unsigned long long)g.cmds,
+                 (unsigned long long)late, (unsigned long long)missing,
                  (unsigned long long)g.foreign, (unsigned long long)g.decode_errors,
                  (unsigned long long)neutral_events);
     free(tr.s);

@@ -100,6 +100,8 @@ mb_class_t mailbox_offer(state_mailbox_t *m, const void *data, int size, int64_t
         return c;
     if (m->fresh)
         m->superseded++;
+    if (m->received > 0 && s.boot_id == m->msg.boot_id && s.seq > m->msg.seq + 1)
+        m->gaps += (uint64_t)(s.seq - m->msg.seq - 1); /* lost on the way (or not sent) */
     m->msg = s;
     m->fresh = 1;
     m->received++;

@@ -52,6 +52,7 @@ typedef struct {
     int conflict;              /**< 1 once a conflict was seen (an alarm, never cleared) */
     int restarted;             /**< set when a new publisher was accepted; the caller clears it */
     uint64_t received;         /**< states accepted */
+    uint64_t gaps;             /**< states of the accepted publisher never seen (seq gaps) */
     uint64_t superseded;       /**< accepted states replaced before they were taken */
     uint64_t count[MB_NCLASS]; /**< every datagram, by class */
 } state_mailbox_t;

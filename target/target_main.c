@@ -296,10 +296,12 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
     rt_hist_json(f, &g.compute);
     fprintf(f,
             ",\n  \"stale_cycles\": %llu,\n  \"decode_errors\": %llu,\n"
-            "  \"states_received\": %llu,\n  \"states_superseded\": %llu,\n  \"states\": {",
+            "  \"states_received\": %llu,\n  \"states_superseded\": %llu,\n"
+            "  \"states_lost\": %llu,\n  \"states\": {",
             (unsigned long long)g.cnt.stale_cycles,
             (unsigned long long)(mailbox_rejected(&g.mb) + g.run_decode_errors),
-            (unsigned long long)g.mb.received, (unsigned long long)g.mb.superseded);
+            (unsigned long long)g.mb.received, (unsigned long long)g.mb.superseded,
+            (unsigned long long)g.mb.gaps);
     for (int i = 0; i < MB_NCLASS; i++)
         fprintf(f, "%s\"%s\": %llu", i ? ", " : "", mb_class_names[i],
                 (unsigned long long)g.mb.count[i]);
