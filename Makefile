@@ -203,6 +203,7 @@ spy: $(JAR) $(BINS)
 # the long tests: packet loss over 3 minutes of real-time PIL (CI runs them)
 check-long: $(BINS)
 	tests/loss_test.sh $(B)/bin
+	tests/restart_test.sh $(B)/bin
 
 # valgrind on short plant, target and auv-sim runs (CI runs it; make check SAN=1 too)
 valgrind: $(BINS)

@@ -62,11 +62,10 @@ static mb_class_t classify(state_mailbox_t *m, const uint8_t *d, int size, int64
     if (m->max_age_us > 0 && (now - s->utime > m->max_age_us || s->utime - now > 1000000))
         return MB_STALE;
     if (m->boot_id != 0 && s->boot_id != m->boot_id) {
-        if (now - m->last_seen_us < m->takeover_us) {
-            m->conflict = 1; /* two publishers on one channel: an alarm, not a takeover */
-            return MB_CONFLICT;
-        }
-        /* the old publisher is silent: a restart; accept after enough consecutive states */
+        if (s->boot_id == m->conflict_boot)
+            return MB_CONFLICT; /* a publisher that was seen beside the accepted one */
+        /* a new publisher: a restart if it sends restart_states consecutive valid states with
+         * nothing from the old one in between; the old one interleaving is a conflict */
         if (s->boot_id != m->pending_boot || s->seq != m->pending_seq + 1)
             m->pending_count = 0;
         m->pending_boot = s->boot_id;
@@ -79,6 +78,14 @@ static mb_class_t classify(state_mailbox_t *m, const uint8_t *d, int size, int64
         m->pending_count = 0;
         m->last_seen_us = now;
         return MB_NEW;
+    }
+    if (m->pending_count > 0) {
+        /* the accepted publisher is still alive while another one talks: two publishers on
+         * one channel, an alarm; the other one is refused from now on */
+        m->conflict = 1;
+        m->conflict_boot = m->pending_boot;
+        m->pending_count = 0;
+        m->pending_boot = 0;
     }
     if (m->boot_id != 0 && m->received > 0) {
         if (s->seq == m->msg.seq)

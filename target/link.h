@@ -50,6 +50,7 @@ typedef struct {
     int64_t pending_seq;
     int pending_count;
     int conflict;              /**< 1 once a conflict was seen (an alarm, never cleared) */
+    int64_t conflict_boot;     /**< the publisher seen beside the accepted one, refused */
     int restarted;             /**< set when a new publisher was accepted; the caller clears it */
     uint64_t received;         /**< states accepted */
     uint64_t gaps;             /**< states of the accepted publisher never seen (seq gaps) */

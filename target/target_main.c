@@ -74,6 +74,10 @@ static struct {
     double fin_rate;   /* neutral and return: fin rate limit [rad/s] */
     double last_rudder, last_elevator, neutral_thrust; /* last command sent [rad, rad, N] */
     int64_t max_age_used_us; /* oldest state the law was run on (now - its stamp) [us] */
+    uint64_t neutral_cmds;   /* neutral commands sent while the state was missing */
+    uint64_t restarts;       /* new publishers accepted */
+    int64_t restart_seen_ns; /* when a new publisher's first state arrived */
+    double recovery_ms_max;  /* first state of a new publisher -> first law command [ms] */
     uint64_t run_decode_errors;
 } g;
 
@@ -82,6 +86,8 @@ static void on_state(const lcm_recv_buf_t *rb, const char *ch, void *user)
     (void)ch;
     (void)user;
     const mb_class_t c = mailbox_offer(&g.mb, rb->data, (int)rb->data_size, time_now_us());
+    if (c == MB_RESTARTING && g.mb.pending_count == 1)
+        g.restart_seen_ns = time_mono_ns(); /* a new publisher's first state */
     if (c == MB_DUPLICATE && g.mb.msg.seq == g.last_seq)
         g.resend = 1; /* the plant did not hear our answer: say it again, do not recompute */
 }
@@ -159,6 +165,7 @@ static void answer(const auv_state_t *s)
  * rate, thrust to its nominal value. */
 static void publish_neutral(void)
 {
+    g.neutral_cmds++;
     const double m = g.fin_rate * g.period;
     g.last_rudder += fmax(-m, fmin(m, -g.last_rudder));
     g.last_elevator += fmax(-m, fmin(m, -g.last_elevator));
@@ -216,6 +223,12 @@ static void loop_periodic(int fd, int realtime, int locked, double max_s)
         if (took) {
             safety_state(&g.safe, wake);
             if (g.mb.restarted) { /* a new plant: no fin jump, and re-arm in simulation */
+                g.restarts++;
+                if (g.restart_seen_ns > 0) {
+                    const double ms = (double)(wake - g.restart_seen_ns) / 1e6;
+                    if (ms > g.recovery_ms_max)
+                        g.recovery_ms_max = ms;
+                }
                 g.returning = 1;
                 ctrl_reset(&g.ctrl);
                 if (g.auto_rearm)
@@ -307,12 +320,15 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
                 (unsigned long long)g.mb.count[i]);
     fprintf(f,
             "},\n  \"max_state_age_used_ms\": %.3f,\n"
+            "  \"restarts_accepted\": %llu,\n  \"recovery_ms_max\": %.1f,\n"
+            "  \"neutral_commands\": %llu,\n"
             "  \"neutral_events\": %llu,\n  \"first_neutral_after_ms\": %.1f,\n"
             "  \"failsafe_events\": %llu,\n  \"failsafe_latched\": %s,\n"
             "  \"conflict_alarm\": %s,\n  \"publish_errors\": %lld,\n"
             "  \"page_faults_in_loop\": {\"minor\": %ld, \"major\": %ld},\n"
             "  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
-            (double)g.max_age_used_us / 1000.0, (unsigned long long)g.safe.neutral_events,
+            (double)g.max_age_used_us / 1000.0, (unsigned long long)g.restarts, g.recovery_ms_max,
+            (unsigned long long)g.neutral_cmds, (unsigned long long)g.safe.neutral_events,
             g.safe.first_neutral_ms, (unsigned long long)g.safe.failsafe_events,
             g.safe.failsafe ? "true" : "false", g.mb.conflict ? "true" : "false",
             (long long)g.publish_errors, g.minflt, g.majflt, rt->fifo ? "true" : "false",

@@ -188,20 +188,24 @@ START_TEST(every_rejection_is_classified)
     ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_REORDERED);
     n = make_state(b, 1, 1, now, 30.0);
     ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_REPLAY);
-    /* a second publisher while the first is alive: an alarm */
+    /* a second publisher talking while the first one still does: an alarm, and refused */
     n = make_state(b, 2, 0, now, 30.0);
-    ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 100000), MB_CONFLICT);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_RESTARTING);
+    n = make_state(b, 1, 14, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_NEW); /* the first one again */
     ck_assert_int_eq(mb.conflict, 1);
-    /* the first falls silent; the second takes over after 5 consecutive valid states */
+    n = make_state(b, 2, 1, now, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now), MB_CONFLICT);
+    /* a restart: the old one falls silent, a new one sends 5 consecutive states */
     for (int k = 0; k < 4; k++) {
-        n = make_state(b, 2, k, now + 2000000, 30.0);
-        ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 2000000), MB_RESTARTING);
+        n = make_state(b, 3, k, now + 50000, 30.0);
+        ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 50000), MB_RESTARTING);
     }
-    n = make_state(b, 2, 4, now + 2000000, 30.0);
-    ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 2000000), MB_NEW);
+    n = make_state(b, 3, 4, now + 50000, 30.0);
+    ck_assert_int_eq(mailbox_offer(&mb, b, n, now + 50000), MB_NEW);
     ck_assert_int_eq(mb.restarted, 1);
-    ck_assert_uint_eq(mailbox_rejected(&mb), 15);
-    ck_assert_uint_eq(mb.count[MB_NEW], 4);
+    ck_assert_uint_eq(mailbox_rejected(&mb), 16);
+    ck_assert_uint_eq(mb.count[MB_NEW], 5);
 }
 END_TEST
 
