@@ -165,11 +165,16 @@ $(B)/tests/packet-suite: $(call obj,tests/packet_suite.c) $(LIB_COMMON) $(LIB_LC
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $^ -lz -lm
 
+$(B)/tests/relay: $(call obj,tests/relay.c) $(LIB_COMMON)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ -lm
+
 # make check / make demo first install missing Debian packages, then build and run.
 check:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory check-run
-check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/packet-suite
+check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/packet-suite \
+           $(B)/tests/relay
 	cd tests && ../$(TEST_BIN)
 	tests/cli_test.sh $(B)/bin
 	AUV_SAN=$(SAN) tests/pil_test.sh $(B)/bin

@@ -326,8 +326,12 @@ int main(int argc, char **argv)
         plant_free(&plant);
         return 1;
     }
-    if (lcm_subscribe(lcm, "AUV_FIN_CMD", on_cmd, NULL) == NULL ||
-        lcm_subscribe(lcm, "AUV_REFERENCE", on_ref, NULL) == NULL) {
+    lcm_subscription_t *sc = lcm_subscribe(lcm, "AUV_FIN_CMD", on_cmd, NULL);
+    lcm_subscription_t *sr = lcm_subscribe(lcm, "AUV_REFERENCE", on_ref, NULL);
+    /* LCM keeps 30 messages per subscription; other runs on the same channels must not push
+     * our answers out while we are busy integrating */
+    if (sc == NULL || sr == NULL || lcm_subscription_set_queue_capacity(sc, 1000) != 0 ||
+        lcm_subscription_set_queue_capacity(sr, 1000) != 0) {
         log_error("lcm_subscribe failed");
         lcm_destroy(lcm);
         plant_free(&plant);

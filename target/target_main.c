@@ -63,7 +63,7 @@ static struct {
     rt_hist_t wake, compute;
     link_counters_t cnt;
     uint8_t cmd_buf[MSG_BUF], ref_buf[MSG_BUF], st_buf[MSG_BUF];
-    int cmd_len;
+    int cmd_len, ref_len;
     int64_t publish_errors;
     long minflt, majflt; /* page faults during the loop (getrusage before and after it) */
     /* safe behaviour on a lost link or overload (link.c: safety_t) */
@@ -152,8 +152,8 @@ static void answer(const auv_state_t *s)
     g.last_elevator = o.elevator;
     const int64_t now = time_now_us();
     auv_reference_t rm = {now, g.run_id, s->seq, r.psi_d, r.r_d, r.z_d, r.theta_d, o.theta_cmd, 0};
-    publish("AUV_REFERENCE", g.ref_buf,
-            auv_reference_t_encode(g.ref_buf, 0, (int)sizeof g.ref_buf, &rm));
+    g.ref_len = auv_reference_t_encode(g.ref_buf, 0, (int)sizeof g.ref_buf, &rm);
+    publish("AUV_REFERENCE", g.ref_buf, g.ref_len);
     auv_fin_cmd_t cm = {now,      g.boot_id,  g.run_id, ++g.cmd_seq,      s->seq, s->utime,
                         o.rudder, o.elevator, o.thrust, (int32_t)o.flags, 0};
     g.cmd_len = auv_fin_cmd_t_encode(g.cmd_buf, 0, (int)sizeof g.cmd_buf, &cm);
@@ -279,6 +279,8 @@ static void loop_lockstep(int fd, int realtime, int locked, double max_s)
             rt_hist_add(&g.compute, time_mono_ns() - t0);
             g.sched.cycles++;
         } else if (g.resend) {
+            /* the plant asked again: either answer may have been lost, send both */
+            publish("AUV_REFERENCE", g.ref_buf, g.ref_len);
             publish("AUV_FIN_CMD", g.cmd_buf, g.cmd_len);
             g.resend = 0;
         }

@@ -162,5 +162,28 @@ grep -q 'retrying with back-off' "$T/down-target.err" && grep -q 'LCM is up afte
     ok || bad "network down at start: $(cat "$T/down-target.err")"
 echo "faults: network down at start: $(grep -o 'LCM is up after [0-9.]* s' "$T/down-target.err")"
 
+# 7. delay, duplication and reordering through a seeded relay (port 7667 -> 7668): the
+#    target's counters equal what the relay injected
+cat >"$T/relay.sh" <<EOS
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+'$BIN/auv-target' --controller config/controller/pid.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url 'udpm://239.255.76.67:7668?ttl=0' --run-id 61 --stats "$T/relay-stats.json" -q & tp=\$!
+'$BIN/../tests/relay' --in-port 7667 --out-port 7668 --count 1000 --seed 3 \
+    --dup 0.05 --reorder 0.05 --delay 0.02 --delay-ms 1500 >"$T/relay.txt" & rp=\$!
+sleep 0.3
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 61 \
+    --duration 12 --out /dev/null -q 2>/dev/null
+wait \$rp
+sleep 0.3
+kill -TERM \$tp; wait \$tp
+EOS
+$NS sh "$T/relay.sh"
+rget() { grep "^$1=" "$T/relay.txt" | cut -d= -f2; }
+sget() { grep -o "\"$1\": [0-9]*" "$T/relay-stats.json" | head -1 | awk '{print $2}'; }
+[ "$(sget duplicate)" = "$(rget duplicated)" ] && ok || bad "relay: $(rget duplicated) duplicated, target counted $(sget duplicate)"
+[ "$(sget reordered)" = "$(rget reordered)" ] && ok || bad "relay: $(rget reordered) reordered, target counted $(sget reordered)"
+[ "$(sget stale)" = "$(rget delayed)" ] && ok || bad "relay: $(rget delayed) delayed 1.5 s, target counted $(sget stale) stale"
+echo "faults: relay injected $(rget duplicated) duplicates, $(rget reordered) reorders, $(rget delayed) delays; target counted $(sget duplicate), $(sget reordered), $(sget stale)"
+
 echo "faults: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
