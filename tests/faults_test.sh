@@ -162,6 +162,32 @@ grep -q 'retrying with back-off' "$T/down-target.err" && grep -q 'LCM is up afte
     ok || bad "network down at start: $(cat "$T/down-target.err")"
 echo "faults: network down at start: $(grep -o 'LCM is up after [0-9.]* s' "$T/down-target.err")"
 
+# 6b. restart the target: the plant went neutral, a new target takes over, commands resume
+cat >"$T/trestart.sh" <<EOS
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+'$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 71 -q & tp=\$!
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 71 \
+    --duration 6 --out "$T/trestart.csv" -q & pp=\$!
+sleep 1.5; kill -9 \$tp; wait \$tp 2>/dev/null
+sleep 1.5
+'$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 71 -q & tp=\$!
+wait \$pp; echo \$? >"$T/trestart.rc"
+kill -TERM \$tp 2>/dev/null; wait \$tp 2>/dev/null
+EOS
+$NS sh "$T/trestart.sh"
+# in the plant's log: neutral from about 2 s, then the new target's commands again
+res=$(awk -F, 'NR > 1 { neutral = ($17 == 0 && $18 == 0 && $19 == 3.86)
+        if (neutral && !n0 && $1 > 1) n0 = $1
+        if (n0 && !neutral && !back) back = $1 }
+    END { printf "%s %s", n0, back }' "$T/trestart.csv")
+set -- $res
+[ "$(cat "$T/trestart.rc")" = 0 ] && [ -n "${2:-}" ] &&
+    awk -v a="$1" -v b="$2" 'BEGIN{exit !(a >= 1.9 && a <= 2.2 && b > a)}' && ok ||
+    bad "target restart: plant exit $(cat "$T/trestart.rc"), neutral at ${1:-never}, commands again at ${2:-never}"
+echo "faults: target restarted: the plant was neutral from t = $(printf %.2f "${1:-0}") s and had commands again at t = $(printf %.2f "${2:-0}") s (killed at about 1.5 s, new target started at about 3.0 s)"
+
 # 7. delay, duplication and reordering through a seeded relay (port 7667 -> 7668): the
 #    target's counters equal what the relay injected
 cat >"$T/relay.sh" <<EOS

@@ -66,17 +66,16 @@ if [ "${AUV_SAN:-}" = 1 ]; then
     # ASan has its own allocator, which an LD_PRELOAD counter cannot sit under: this check
     # runs in the ordinary build (make check), not under the sanitizers (make check SAN=1)
     echo "pil: allocation count skipped under AddressSanitizer"
-    a=1 b=1
 else
-run_counted 5 && run_counted 40 && ok || bad "allocation-counted runs failed"
-a=$(cat "$T/mc.5" 2>/dev/null || echo 0)
-b=$(cat "$T/mc.40" 2>/dev/null || echo 0)
+    run_counted 5 && run_counted 40 && ok || bad "allocation-counted runs failed"
+    a=$(cat "$T/mc.5" 2>/dev/null || echo 0)
+    b=$(cat "$T/mc.40" 2>/dev/null || echo 0)
+    # start-up (the plant's handshake resends before the target listens) varies by a few
+    # allocations from run to run; one allocation per cycle would add 3500
+    [ "$a" -gt 0 ] && [ "$b" -le $((a + 50)) ] && ok ||
+        bad "allocations grow with the run: $a for 500 cycles, $b for 4000"
+    echo "pil: allocations: $a (500 cycles), $b (4000 cycles)"
 fi
-# start-up (the plant's handshake resends before the target listens) varies by a few
-# allocations from run to run; one allocation per cycle would add 3500
-[ "$a" -gt 0 ] && [ "$b" -le $((a + 50)) ] && ok ||
-    bad "allocations grow with the run: $a for 500 cycles, $b for 4000"
-echo "pil: allocations: $a (500 cycles), $b (4000 cycles)"
 
 # 3. SIGTERM: the plant (real time) stops cleanly, its last sample in the CSV; the target
 #    sees the run end and writes its statistics
