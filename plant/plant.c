@@ -15,7 +15,8 @@ static int plant_rhs(double t, const double *y, double *ydot, void *user)
     double tau[2];
     in.rudder = s->lag ? y[MODEL_NX] : s->servo.rudder;
     in.elevator = s->lag ? y[MODEL_NX + 1] : s->servo.elevator;
-    in.thrust = s->servo.thrust;
+    /* fault injection: a NaN input reaches model_rhs, whose finiteness check must catch it */
+    in.thrust = s->fault_nan && t >= s->fault_nan_t ? NAN : s->servo.thrust;
     dist_eval(&s->dist, t, tau);
     in.tau_d[0] = tau[0];
     in.tau_d[1] = tau[1];

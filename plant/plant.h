@@ -48,8 +48,10 @@ typedef struct {
     fin_cmd_t cmd;   /**< last command issued */
     fin_cmd_t servo; /**< actuator output held over the current period */
     unsigned act_flags;
-    double u_prev[5]; /**< held inputs of the previous period, for re-init decisions */
-    char err[768];    /**< why the last plant_step failed */
+    double u_prev[5];   /**< held inputs of the previous period, for re-init decisions */
+    char err[768];      /**< why the last plant_step failed */
+    int fault_nan;      /**< fault injection (tests): the thrust is NaN from fault_nan_t on */
+    double fault_nan_t; /**< [s] */
 } plant_t;
 
 /**

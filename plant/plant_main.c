@@ -20,6 +20,7 @@
 #include <time.h>
 
 #include "auv_fin_cmd_t.h"
+#include "auv_plant_status_t.h"
 #include "auv_reference_t.h"
 #include "auv_run_t.h"
 #include "auv_state_t.h"
@@ -93,6 +94,13 @@ static void on_ref(const lcm_recv_buf_t *rb, const char *ch, void *u)
     g.refs++;
 }
 
+/* The 12 model states as the messages carry them: eta (pose) and nu (velocities). */
+static void split_state(const double y[12], double eta[6], double nu[6])
+{
+    memcpy(eta, y, 6 * sizeof *y);
+    memcpy(nu, y + 6, 6 * sizeof *y);
+}
+
 static int publish_state(lcm_t *lcm, int64_t boot, int64_t seq, double t, const double y[12],
                          int last)
 {
@@ -104,10 +112,7 @@ static int publish_state(lcm_t *lcm, int64_t boot, int64_t seq, double t, const 
     s.run_id = g.run_id;
     s.seq = seq;
     s.t = t;
-    for (int i = 0; i < 6; i++) {
-        s.eta[i] = y[i];
-        s.nu[i] = y[6 + i];
-    }
+    split_state(y, s.eta, s.nu);
     s.flags = last ? 1 : 0;
     const int n = auv_state_t_encode(buf, 0, (int)sizeof buf, &s);
     if (n > 0)
@@ -124,6 +129,32 @@ static void publish_end(lcm_t *lcm)
         seal_put(buf, n);
     for (int i = 0; i < 3 && n > 0; i++) /* UDP may drop one; the target needs only one */
         lcm_publish(lcm, "AUV_RUN", buf, (unsigned)n);
+}
+
+/* The plant's health on AUV_PLANT_STATUS (1 run ended, 2 integration failed), with the last
+ * good state; sent three times, as UDP may drop one. */
+static void publish_status(lcm_t *lcm, int64_t boot, int status, double t, const double y[12])
+{
+    static uint8_t buf[256];
+    auv_plant_status_t m;
+    memset(&m, 0, sizeof m);
+    m.utime = time_now_us();
+    m.boot_id = boot;
+    m.run_id = g.run_id;
+    m.t = t;
+    split_state(y, m.eta, m.nu);
+    m.status = status;
+    const int n = auv_plant_status_t_encode(buf, 0, (int)sizeof buf, &m);
+    if (n <= 0) {
+        log_error("encoding the plant status failed");
+        return;
+    }
+    seal_put(buf, n);
+    for (int i = 0; i < 3; i++)
+        if (lcm_publish(lcm, "AUV_PLANT_STATUS", buf, (unsigned)n) != 0) {
+            log_error("lcm_publish(AUV_PLANT_STATUS) failed");
+            return;
+        }
 }
 
 static void handle_for(lcm_t *lcm, int ms)
@@ -165,6 +196,8 @@ static void usage(FILE *f)
           "  --metrics FILE.json the run's metrics (as auv-sim --metrics)\n"
           "  --label NAME        controller name in the metrics (default pil)\n"
           "  --neutral-after S   real time: no command for S s -> fins neutral (default 0.5)\n"
+          "  --fault-nan-rhs T   fault injection (tests): a NaN thrust from simulation time T s;\n"
+          "                      the integration must stop and be reported, no NaN published\n"
           "  --set DOC.KEY=VALUE override a config value (vehicle, plant, scenario, disturbance)\n"
           "  -q, --quiet         no summary\n"
           "  -h, --help, -V, --version\n"
@@ -191,6 +224,7 @@ int main(int argc, char **argv)
                                          {"quiet", no_argument, NULL, 'q'},
                                          {"label", required_argument, NULL, 'b'},
                                          {"neutral-after", required_argument, NULL, 'N'},
+                                         {"fault-nan-rhs", required_argument, NULL, 'F'},
                                          {"help", no_argument, NULL, 'h'},
                                          {"version", no_argument, NULL, 'V'},
                                          {NULL, 0, NULL, 0}};
@@ -199,7 +233,8 @@ int main(int argc, char **argv)
     const char *metrics_file = NULL, *duration = NULL, *label = "pil";
     char vb[512], pb[512], arg[64];
     int lockstep = 0, quiet = 0, c;
-    double timeout = 10.0, neutral_after = 0.5, lcm_wait = 30.0;
+    double timeout = 10.0, neutral_after = 0.5, lcm_wait = 30.0, fault_nan_t = 0.0;
+    int fault_nan = 0;
     cfg_error_t err;
     g.run_id = 1;
 
@@ -262,6 +297,14 @@ int main(int argc, char **argv)
                 return 2;
             }
             break;
+        case 'F':
+            fault_nan_t = strtod(optarg, &end);
+            if (*end != '\0' || !(fault_nan_t >= 0)) {
+                log_error("--fault-nan-rhs: expected seconds >= 0, got '%s'", optarg);
+                return 2;
+            }
+            fault_nan = 1;
+            break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
                 log_error("%s", err.msg);
@@ -316,6 +359,8 @@ int main(int argc, char **argv)
     run_initial_state(&scn.initial, &vehicle, x0);
     if (plant_init(&plant, &vehicle, &set, &scn.plant, 0.0, x0) != 0)
         return 1;
+    plant.fault_nan = fault_nan;
+    plant.fault_nan_t = fault_nan_t;
     struct sigaction sa0;
     memset(&sa0, 0, sizeof sa0);
     sa0.sa_handler = on_signal;
@@ -452,10 +497,13 @@ int main(int argc, char **argv)
                      (unsigned long long)late, (unsigned long long)missing);
         if (plant_step(&plant, &held) != 0) {
             log_error("%s", plant.err);
+            publish_status(lcm, boot, 2, plant.t, plant.y);
             rc = 1;
             break;
         }
     }
+    if (rc == 0)
+        publish_status(lcm, boot, 1, plant.t, plant.y);
     publish_end(lcm);
     const double wall = (double)(time_mono_ns() - w0) * 1e-9;
     if (fflush(out) != 0 || (out != stdout && fclose(out) != 0)) {

@@ -22,6 +22,7 @@
 
 #include "auv_fin_cmd_t.h"
 #include "auv_reference_t.h"
+#include "auv_plant_status_t.h"
 #include "auv_run_t.h"
 #include "auv_state_t.h"
 #include "auv_target_status_t.h"
@@ -79,6 +80,8 @@ static struct {
     int64_t restart_seen_ns; /* when a new publisher's first state arrived */
     double recovery_ms_max;  /* first state of a new publisher -> first law command [ms] */
     uint64_t run_decode_errors;
+    int plant_failed;    /* the plant reported a failed integration (AUV_PLANT_STATUS) */
+    double plant_fail_t; /* simulation time of its last good state [s] */
 } g;
 
 static void on_state(const lcm_recv_buf_t *rb, const char *ch, void *user)
@@ -106,6 +109,24 @@ static void on_run(const lcm_recv_buf_t *rb, const char *ch, void *user)
         g.run_over = 1;
     if ((g.run_id == 0 || m.run_id == g.run_id) && m.event == 3)
         g.rearm_request = 1; /* an explicit re-arm of a latched failsafe */
+}
+
+/* The plant's health: a failed integration is recorded here and reported after the loop
+ * (the real-time path does not print); the state stops, so the watchdog goes neutral. */
+static void on_plant_status(const lcm_recv_buf_t *rb, const char *ch, void *user)
+{
+    (void)ch;
+    (void)user;
+    auv_plant_status_t m;
+    if (!seal_ok(rb->data, (int)rb->data_size) ||
+        auv_plant_status_t_decode(rb->data, 0, (int)rb->data_size, &m) != (int)rb->data_size) {
+        g.run_decode_errors++;
+        return;
+    }
+    if ((g.run_id == 0 || m.run_id == g.run_id) && m.status == 2 && !g.plant_failed) {
+        g.plant_failed = 1;
+        g.plant_fail_t = m.t;
+    }
 }
 
 /* Seals (CRC-32 in the last field) and publishes an encoded message. */
@@ -328,13 +349,17 @@ static int write_stats(const char *path, const char *mode, const rt_report_t *rt
             "  \"failsafe_events\": %llu,\n  \"failsafe_latched\": %s,\n"
             "  \"conflict_alarm\": %s,\n  \"publish_errors\": %lld,\n"
             "  \"page_faults_in_loop\": {\"minor\": %ld, \"major\": %ld},\n"
-            "  \"realtime\": %s,\n  \"memory_locked\": %s\n}\n",
+            "  \"realtime\": %s,\n  \"memory_locked\": %s,\n",
             (double)g.max_age_used_us / 1000.0, (unsigned long long)g.restarts, g.recovery_ms_max,
             (unsigned long long)g.neutral_cmds, (unsigned long long)g.safe.neutral_events,
             g.safe.first_neutral_ms, (unsigned long long)g.safe.failsafe_events,
             g.safe.failsafe ? "true" : "false", g.mb.conflict ? "true" : "false",
             (long long)g.publish_errors, g.minflt, g.majflt, rt->fifo ? "true" : "false",
             rt->locked ? "true" : "false");
+    if (g.plant_failed)
+        fprintf(f, "  \"plant_integration_failed_at_s\": %.6f\n}\n", g.plant_fail_t);
+    else
+        fputs("  \"plant_integration_failed_at_s\": null\n}\n", f);
     if (fclose(f) != 0) {
         log_error("writing %s failed: %s", path, strerror(errno));
         return -1;
@@ -371,7 +396,8 @@ static void usage(FILE *f)
           "Runs a controller in real time against the vehicle state on LCM (AUV_STATE) and\n"
           "publishes fin commands (AUV_FIN_CMD), references (AUV_REFERENCE) and a 1 Hz status\n"
           "(AUV_TARGET_STATUS). Exits when the plant ends the run (AUV_RUN), on SIGINT/SIGTERM,\n"
-          "or after --duration.\n"
+          "or after --duration. A failed plant integration (AUV_PLANT_STATUS) is reported on\n"
+          "exit and in --stats.\n"
           "\n"
           "Options:\n"
           "  --controller FILE   controller file (config/controller/*.yaml)\n"
@@ -625,7 +651,8 @@ int main(int argc, char **argv)
     /* LCM keeps 30 messages per subscription and drops the rest; the loop drains every
      * cycle, so a larger queue only means that a burst is counted instead of lost */
     if (ss == NULL || lcm_subscription_set_queue_capacity(ss, 1000) != 0 ||
-        lcm_subscribe(g.lcm, "AUV_RUN", on_run, NULL) == NULL) {
+        lcm_subscribe(g.lcm, "AUV_RUN", on_run, NULL) == NULL ||
+        lcm_subscribe(g.lcm, "AUV_PLANT_STATUS", on_plant_status, NULL) == NULL) {
         log_error("lcm_subscribe failed");
         lcm_destroy(g.lcm);
         return 1;
@@ -663,6 +690,9 @@ int main(int argc, char **argv)
     g.majflt = ru1.ru_majflt - ru0.ru_majflt;
 
     publish_status(rt.fifo, rt.locked);
+    if (g.plant_failed)
+        log_warn("the plant reported a failed integration after t = %.3f s (AUV_PLANT_STATUS)",
+                 g.plant_fail_t);
     int rc = 0;
     if (stats != NULL && write_stats(stats, lockstep ? "lockstep" : "periodic", &rt) != 0)
         rc = 1;

@@ -46,6 +46,8 @@ expect_rc 2 "bad --dt" "$SIM" --open-loop direct --dt 0
 one_line_err "bad --dt" "plant.sample_period: 0 s is out of range"
 expect_rc 2 "bad --integrator" "$SIM" --open-loop direct --integrator euler
 one_line_err "bad --integrator" "plant.integrator.method: expected one of cvode, rk4"
+expect_rc 2 "bad --fault-nan-rhs" "$BIN/auv-plant" --scenario config/scenario/test-case-1.yaml --fault-nan-rhs soon
+one_line_err "bad --fault-nan-rhs" "fault-nan-rhs: expected seconds >= 0, got 'soon'"
 
 # a good run: the CSV starts with the documented columns, one row per sample
 expect_rc 0 "direct course" "$SIM" --open-loop direct --duration 10 --out "$T/d.csv"

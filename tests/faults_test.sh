@@ -188,6 +188,29 @@ set -- $res
     bad "target restart: plant exit $(cat "$T/trestart.rc"), neutral at ${1:-never}, commands again at ${2:-never}"
 echo "faults: target restarted: the plant was neutral from t = $(printf %.2f "${1:-0}") s and had commands again at t = $(printf %.2f "${2:-0}") s (killed at about 1.5 s, new target started at about 3.0 s)"
 
+# 6c. a non-finite right-hand side (fault injection: a NaN thrust from t = 1 s): CVODE stops at
+#     once, the plant says so in its log with the time and the state, reports it on
+#     AUV_PLANT_STATUS (the target records it), and no NaN reaches the CSV or the state channel
+cat >"$T/nan.sh" <<EOS
+ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
+'$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \
+    --lcm-url '$URL' --run-id 72 --stats "$T/nan-stats.json" --duration 4 -q 2>"$T/nan-target.err" & tp=\$!
+'$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 72 \
+    --duration 3 --fault-nan-rhs 1.0 --out "$T/nan.csv" -q 2>"$T/nan-plant.err"
+echo \$? >"$T/nan-plant.rc"
+wait \$tp; echo \$? >"$T/nan-target.rc"
+EOS
+$NS sh "$T/nan.sh"
+[ "$(cat "$T/nan-plant.rc")" = 1 ] && grep -q 'right-hand side.*last good state at t = 1.000000 s: x=' "$T/nan-plant.err" &&
+    ok || bad "NaN right-hand side: plant exit $(cat "$T/nan-plant.rc"): $(cat "$T/nan-plant.err")"
+last=$(tail -n 1 "$T/nan.csv" | cut -d, -f1)
+! grep -Eiq 'nan|inf' "$T/nan.csv" && [ "$last" = 1.000000 ] && ok ||
+    bad "NaN right-hand side: the CSV ends at t = $last or holds a non-finite number"
+grep -q '"plant_integration_failed_at_s": 1.000000' "$T/nan-stats.json" &&
+    [ "$(cat "$T/nan-target.rc")" = 0 ] && grep -q '"nonfinite": 0' "$T/nan-stats.json" && ok ||
+    bad "NaN right-hand side: the target did not record the plant's status: $(cat "$T/nan-target.err")"
+echo "faults: NaN right-hand side at t = 1 s: the plant stopped at once (exit 1), the CSV ends at t = $last s with no NaN, the target heard AUV_PLANT_STATUS and received 0 non-finite states"
+
 # 7. delay, duplication and reordering through a seeded relay (port 7667 -> 7668): the
 #    target's counters equal what the relay injected
 cat >"$T/relay.sh" <<EOS

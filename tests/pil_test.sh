@@ -42,11 +42,11 @@ for c in smc pid; do
     "$BIN/auv-log2csv" "$T/pil-$c/run.lcmlog" --out "$T/log-$c.csv" 2>/dev/null && ok || bad "log2csv $c"
     res=$(awk -F, 'FNR == 1 { next }
         NR == FNR { cmd[$1] = $17; next }
-        ($1 in cmd) { n++; d = $14 - cmd[$1]; if (d < 0) d = -d; if (d > m) m = d }
-        END { printf "%d %g", n, m + 0 }' "$T/pil-$c/plant.csv" "$T/log-$c.csv")
+        ($1 in cmd) { n++; d = $14 - cmd[$1]; if (d < 0) d = -d; if (d > m) { m = d; at = $1 } }
+        END { printf "%d %g %s", n, m + 0, at }' "$T/pil-$c/plant.csv" "$T/log-$c.csv")
     set -- $res
     [ "$1" -ge 2986 ] && awk "BEGIN{exit !($2 <= 1e-9)}" && ok ||
-        bad "$c: log2csv has $1 of 3001 states, its rudder differs from the plant's by $2"
+        bad "$c: log2csv has $1 of 3001 states, its rudder differs from the plant's by $2 (at t = ${3:-?} s)"
     echo "pil: $c: the LCM log holds $1 of 3001 states"
 done
 
