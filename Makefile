@@ -169,6 +169,11 @@ $(B)/tests/relay: $(call obj,tests/relay.c) $(LIB_COMMON)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $^ -lm
 
+# the outside observer of the plant restart test (make check-long)
+$(B)/tests/restart-audit: $(call obj,tests/restart_audit.c) $(LIB_LCMT) $(LIB_COMMON)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LCM_LIBS) -lz -lm
+
 # make check / make demo first install missing Debian packages, then build and run.
 check:
 	@tools/deps.sh --if-missing
@@ -206,7 +211,7 @@ spy: $(JAR) $(BINS)
 	tools/spy.sh $(B)/bin
 
 # the long tests: packet loss over 3 minutes of real-time PIL (CI runs them)
-check-long: $(BINS)
+check-long: $(BINS) $(B)/tests/restart-audit
 	tests/loss_test.sh $(B)/bin
 	tests/restart_test.sh $(B)/bin
 
