@@ -142,9 +142,11 @@ $(B)/bin/bench-ctrl: $(call obj,tools/bench_ctrl.c) $(LIB_CTRL) $(LIB_MODEL) $(L
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LAPACK_LIBS) $(YAML_LIBS) -lm
 
-$(B)/bin/auv-pil: tools/auv-pil.sh
+# auv-pil with the LC03 filter of config/nftables/ inlined at its '#include' line
+$(B)/bin/auv-pil: tools/auv-pil.sh config/nftables/auv-lcm.nft
 	@mkdir -p $(dir $@)
-	cp $< $@ && chmod 755 $@
+	awk '/^#include / { while ((getline l < $$2) > 0) print l; close($$2); next } { print }' \
+	    tools/auv-pil.sh >$@ && chmod 755 $@
 
 $(B)/bin/bench-plant: $(call obj,tools/bench_plant.c) $(LIBS)
 	@mkdir -p $(dir $@)

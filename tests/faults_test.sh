@@ -12,16 +12,8 @@ SUITE=$BIN/../tests/packet-suite
 
 cat >"$T/run.sh" <<EOS
 ip link set lo up; ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo
-if [ "\$1" = filter ]; then
-nft -f - <<'NFT'
-table inet auv_lcm {
-    chain input {
-        type filter hook input priority 0; policy accept;
-        udp dport 7667 @th,64,32 0x4c433033 counter drop
-    }
-}
-NFT
-fi
+# the project's filter file, as auv-pil and a deployment load it
+[ "\$1" = filter ] && nft -f config/nftables/auv-lcm.nft
 '$BIN/auv-target' --controller config/controller/pid.yaml --scenario config/scenario/test-case-1.yaml \
     --lcm-url '$URL' --run-id 5 --lockstep --stats "$T/stats-\$1.json" -q 2>"$T/target-\$1.err" &
 tp=\$!

@@ -83,13 +83,10 @@ URL="udpm://239.255.76.67:7667?ttl=0"
 # a first fragment followed by one shorter than the fragment header, and our messages are far
 # below the fragmentation size, so a fragment on our port is never ours (README: faults).
 if command -v nft >/dev/null 2>&1; then
+    # the Makefile inlines config/nftables/auv-lcm.nft here (one copy of the rule, the one
+    # a deployment loads)
     nft -f - <<'NFT' || echo "auv-pil: warning: nftables refused the LC03 filter" >&2
-table inet auv_lcm {
-    chain input {
-        type filter hook input priority 0; policy accept;
-        udp dport 7667 @th,64,32 0x4c433033 counter drop
-    }
-}
+#include config/nftables/auv-lcm.nft
 NFT
 else
     echo "auv-pil: warning: nft not found: LCM fragments are not filtered" >&2
