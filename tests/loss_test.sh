@@ -2,6 +2,9 @@
 # Packet loss (nftables, numgen random) on every LCM datagram for 60 s of real-time PIL:
 # 10 % loss: no failsafe, the target's loss counter within 2 points of the injected loss, and
 # the tracking metrics beside the loss-free run; 30 % loss: reported. About 3 minutes.
+# The target is bounded by --duration: at 30 % loss all three copies of the plant's end-of-run
+# message are lost in about 1 run of 40, and the target, a daemon, would otherwise wait on
+# (and latch its failsafe 2 s after the end, which is not the loss under test).
 # Usage: tests/loss_test.sh BINDIR   (make check-long; CI runs it)
 set -u
 BIN=${1:-build/bin}
@@ -23,7 +26,7 @@ table inet auv_loss {
 NFT
 fi
 '$BIN/auv-target' --controller config/controller/smc-ga.yaml --scenario config/scenario/test-case-1.yaml \\
-    --lcm-url '$URL' --run-id 41 --stats "$T/loss-\$1.json" -q & tp=\$!
+    --lcm-url '$URL' --run-id 41 --stats "$T/loss-\$1.json" --duration $((SECS + 1)).5 -q & tp=\$!
 '$BIN/auv-plant' --scenario config/scenario/test-case-1.yaml --lcm-url '$URL' --run-id 41 \\
     --duration $SECS --out /dev/null --metrics "$T/loss-\$1-metrics.json" -q
 wait \$tp
