@@ -1,6 +1,8 @@
 #include "log.h"
 
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 static const char *g_program = "auv";
 static log_level_t g_level = LOG_INFO;
@@ -37,4 +39,16 @@ void log_msg(log_level_t level, const char *fmt, ...)
     va_start(ap, fmt);
     log_vmsg(level, fmt, ap);
     va_end(ap);
+}
+
+int opt_seconds(const char *opt, const char *arg, int zero_ok, double *out)
+{
+    char *end = NULL;
+    const double v = strtod(arg, &end);
+    if (end == arg || *end != '\0' || !(zero_ok ? v >= 0 : v > 0) || !isfinite(v)) {
+        log_error("--%s: expected seconds %s 0, got '%s'", opt, zero_ok ? ">=" : ">", arg);
+        return -1;
+    }
+    *out = v;
+    return 0;
 }

@@ -255,11 +255,8 @@ int main(int argc, char **argv)
             url = optarg;
             break;
         case 'W':
-            lcm_wait = strtod(optarg, &end);
-            if (*end != '\0' || !(lcm_wait >= 0)) {
-                log_error("--lcm-wait: expected seconds >= 0, got '%s'", optarg);
+            if (opt_seconds("lcm-wait", optarg, 1, &lcm_wait) != 0)
                 return 2;
-            }
             break;
         case 'r':
             g.run_id = strtoll(optarg, &end, 10);
@@ -272,11 +269,8 @@ int main(int argc, char **argv)
             lockstep = 1;
             break;
         case 'T':
-            timeout = strtod(optarg, &end);
-            if (*end != '\0' || !(timeout > 0)) {
-                log_error("--timeout: expected seconds > 0, got '%s'", optarg);
+            if (opt_seconds("timeout", optarg, 0, &timeout) != 0)
                 return 2;
-            }
             break;
         case 'd':
             duration = optarg;
@@ -291,18 +285,12 @@ int main(int argc, char **argv)
             label = optarg;
             break;
         case 'N':
-            neutral_after = strtod(optarg, &end);
-            if (*end != '\0' || !(neutral_after > 0)) {
-                log_error("--neutral-after: expected seconds > 0, got '%s'", optarg);
+            if (opt_seconds("neutral-after", optarg, 0, &neutral_after) != 0)
                 return 2;
-            }
             break;
         case 'F':
-            fault_nan_t = strtod(optarg, &end);
-            if (*end != '\0' || !(fault_nan_t >= 0)) {
-                log_error("--fault-nan-rhs: expected seconds >= 0, got '%s'", optarg);
+            if (opt_seconds("fault-nan-rhs", optarg, 1, &fault_nan_t) != 0)
                 return 2;
-            }
             fault_nan = 1;
             break;
         case 's':

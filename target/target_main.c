@@ -496,11 +496,8 @@ int main(int argc, char **argv)
             url = optarg;
             break;
         case 'W':
-            lcm_wait = strtod(optarg, &end);
-            if (*end != '\0' || !(lcm_wait >= 0)) {
-                log_error("--lcm-wait: expected seconds >= 0, got '%s'", optarg);
+            if (opt_seconds("lcm-wait", optarg, 1, &lcm_wait) != 0)
                 return 2;
-            }
             break;
         case 'r':
             g.run_id = strtoll(optarg, &end, 10);
@@ -530,11 +527,8 @@ int main(int argc, char **argv)
             ro.require_rt = 1;
             break;
         case 'd':
-            max_s = strtod(optarg, &end);
-            if (*end != '\0' || !(max_s > 0)) {
-                log_error("--duration: expected seconds > 0, got '%s'", optarg);
+            if (opt_seconds("duration", optarg, 0, &max_s) != 0)
                 return 2;
-            }
             break;
         case 'o':
             stats = optarg;
@@ -544,12 +538,9 @@ int main(int argc, char **argv)
             break;
         case 'N':
         case 'F': {
-            const double v = strtod(optarg, &end);
-            if (*end != '\0' || !(v > 0)) {
-                log_error("--%s: expected seconds > 0, got '%s'",
-                          c == 'N' ? "neutral-after" : "failsafe-after", optarg);
+            double v;
+            if (opt_seconds(c == 'N' ? "neutral-after" : "failsafe-after", optarg, 0, &v) != 0)
                 return 2;
-            }
             if (c == 'N')
                 neutral_after = v;
             else
@@ -567,18 +558,12 @@ int main(int argc, char **argv)
             }
             break;
         case 'G':
-            grace = strtod(optarg, &end);
-            if (*end != '\0' || !(grace >= 0)) {
-                log_error("--grace: expected seconds >= 0, got '%s'", optarg);
+            if (opt_seconds("grace", optarg, 1, &grace) != 0)
                 return 2;
-            }
             break;
         case 'A':
-            max_age = strtod(optarg, &end);
-            if (*end != '\0' || !(max_age >= 0)) {
-                log_error("--max-age: expected seconds >= 0, got '%s'", optarg);
+            if (opt_seconds("max-age", optarg, 1, &max_age) != 0)
                 return 2;
-            }
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {

@@ -330,11 +330,8 @@ int main(int argc, char **argv)
             }
             break;
         case 'd':
-            duration = strtod(optarg, &end);
-            if (*end != '\0' || !(duration > 0)) {
-                log_error("--duration: expected seconds > 0, got '%s'", optarg);
+            if (opt_seconds("duration", optarg, 0, &duration) != 0)
                 return 2;
-            }
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
