@@ -3,6 +3,7 @@
 #   make demo       the main job           make bench   benchmarks
 #   make deps       install Debian packages that are missing
 #   make install PREFIX=/usr/local DESTDIR=   make format / format-check   make clean
+#   make deb        Debian packages auv-smc-target and auv-smc-host in build/deb/
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -20,7 +21,8 @@ OPT     := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sani
 LDSAN   := -fsanitize=address,undefined
 endif
 CFLAGS  += $(STD) $(WARN) $(OPT) $(INC) $(DEFS) -MMD -MP
-LDFLAGS += $(LDSAN)
+# link only the libraries a binary uses: they become the packages' Depends
+LDFLAGS += $(LDSAN) -Wl,--as-needed
 
 YAML_LIBS    := -lyaml -lz
 SUNDIALS_LIBS:= -lsundials_cvode -lsundials_nvecserial
@@ -42,7 +44,7 @@ CTRL_SRC   := target/ctrl.c target/ctrl_cfg.c target/ctrl_pid.c target/ctrl_fpdc
               target/ctrl_smc.c target/design.c target/reference.c
 TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c tools/ga.c tools/ctrl_yaml.c
 # the target's real-time support and LCM side (no CVODE)
-RT_SRC     := target/rt.c target/link.c
+RT_SRC     := target/rt.c target/rtcheck.c target/link.c
 
 # LCM types: C generated into build/lcmgen (no _publish/_subscribe: they allocate), and a
 # Java jar for lcm-spy
@@ -55,7 +57,7 @@ JAR        := $(B)/java/auv_lcmtypes.jar
 TEST_SRC   := tests/run_tests.c tests/test_cfg.c tests/test_model.c tests/test_integrator.c \
               tests/test_disturbance.c tests/test_plant.c tests/test_rng.c tests/test_smc.c \
               tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c \
-              tests/test_link.c tests/test_ga.c
+              tests/test_link.c tests/test_ga.c tests/test_rtcheck.c
 
 obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
 
@@ -72,12 +74,15 @@ PIL_BINS   := auv-plant auv-target auv-log2csv
 BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/auv-pil \
               $(B)/bin/bench-plant $(B)/bin/bench-rtt $(B)/bin/bench-ctrl
 TEST_BIN   := $(B)/tests/run-tests
+# a man page for every installed binary, from its --help (tools/mkman.sh)
+HOST_BINS  := $(filter-out auv-target,$(TOOL_BINS) $(PIL_BINS)) auv-pil
+MANS       := $(addprefix $(B)/man/,$(addsuffix .1,$(HOST_BINS) auv-target))
 
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthread
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
-        pil spy valgrind fuzz check-long
-all: $(BINS) $(TEST_BIN) $(JAR)
+        pil spy valgrind fuzz check-long install-target install-host deb
+all: $(BINS) $(TEST_BIN) $(JAR) $(MANS)
 
 $(B)/obj/%.o: %.c | $(LCM_H)
 	@mkdir -p $(dir $@)
@@ -187,6 +192,10 @@ check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/p
 	AUV_SAN=$(SAN) tests/pil_test.sh $(B)/bin
 	tests/faults_test.sh $(B)/bin
 	tests/demo_test.sh $(B)/bin
+ifneq ($(SAN),1)
+	tests/deploy_test.sh $(B)/bin
+	tests/twohost_test.sh $(B)/bin
+endif
 
 demo:
 	@tools/deps.sh --if-missing
@@ -250,12 +259,36 @@ fuzz: $(B)/fuzz/fuzz-cfg $(B)/fuzz/fuzz-msg
 deps:
 	tools/deps.sh
 
-install: $(BINS) $(JAR)
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/auv-smc
-	install -m 755 $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS) auv-pil) $(DESTDIR)$(PREFIX)/bin/
-	install -d $(DESTDIR)$(PREFIX)/share/java
+$(B)/man/%.1: $(B)/bin/% tools/mkman.sh
+	@mkdir -p $(dir $@)
+	tools/mkman.sh $< $(VERSION) >$@.tmp && mv $@.tmp $@
+
+# make install: both halves. The deployed target's /etc/auv-smc/ and systemd unit come
+# with its Debian package (make deb); config/deploy/ holds them, installed as reference.
+install: install-target install-host
+install-target: $(B)/bin/auv-target $(B)/man/auv-target.1
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(B)/bin/auv-target $(DESTDIR)$(PREFIX)/bin/
+	gzip -9n <$(B)/man/auv-target.1 >$(DESTDIR)$(PREFIX)/share/man/man1/auv-target.1.gz
+install-host: $(addprefix $(B)/bin/,$(HOST_BINS)) $(JAR) $(MANS)
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/auv-smc \
+	    $(DESTDIR)$(PREFIX)/share/java $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(addprefix $(B)/bin/,$(HOST_BINS)) $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 $(JAR) $(DESTDIR)$(PREFIX)/share/java/
+	for b in $(HOST_BINS); do gzip -9n <$(B)/man/$$b.1 >$(DESTDIR)$(PREFIX)/share/man/man1/$$b.1.gz; done
+	rm -rf $(DESTDIR)$(PREFIX)/share/auv-smc/config
 	cp -r config $(DESTDIR)$(PREFIX)/share/auv-smc/
+
+# Debian packages: a separate build for PREFIX=/usr, generic x86-64 (the SBC's CPU may be
+# older than this one: no -march=native)
+DEB_B   := build/pkg
+DEB_OPT := -O2 -g -march=x86-64 -mtune=generic
+deb:
+	@tools/deps.sh --if-missing
+	@$(MAKE) --no-print-directory B=$(DEB_B) PREFIX=/usr OPT="$(DEB_OPT)" VERSION=$(VERSION) \
+	    $(addprefix $(DEB_B)/bin/,$(HOST_BINS) auv-target) $(DEB_B)/java/auv_lcmtypes.jar \
+	    $(patsubst $(B)/%,$(DEB_B)/%,$(MANS))
+	OPT="$(DEB_OPT)" tools/mkdeb.sh $(DEB_B) $(VERSION) build/deb
 
 FORMAT_FILES := $(wildcard common/*.[ch] plant/*.[ch] target/*.[ch] tools/*.[ch] tests/*.[ch])
 format:

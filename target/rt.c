@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 
 void rt_sched_start(rt_sched_t *s, int64_t now_ns, int64_t period_ns)
 {
@@ -120,6 +121,10 @@ int rt_setup(const rt_opts_t *o, rt_report_t *r)
     else
         add_warn(r, "mlockall refused", errno);
     prefault_stack(o->prefault_stack);
+    /* the loop's sleeps end on time, not up to 50 us late for the kernel's convenience
+     * (a normal thread's default timer slack; real-time threads may ignore it anyway) */
+    if (prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL) != 0)
+        add_warn(r, "PR_SET_TIMERSLACK refused", errno);
     if (o->cpu >= 0) {
         cpu_set_t set;
         CPU_ZERO(&set);

@@ -34,6 +34,7 @@
 #include "paths.h"
 #include "reference.h"
 #include "rt.h"
+#include "rtcheck.h"
 #include "timeutil.h"
 #include "vehicle_cfg.h"
 
@@ -392,6 +393,8 @@ static int write_hist(const char *path)
 static void usage(FILE *f)
 {
     fputs("Usage: auv-target --controller FILE --scenario FILE [options]\n"
+          "       auv-target --check-rt [--priority N] [--cpu N] [--duration S]\n"
+          "                  [--max-latency US] [--require-rt]\n"
           "\n"
           "Runs a controller in real time against the vehicle state on LCM (AUV_STATE) and\n"
           "publishes fin commands (AUV_FIN_CMD), references (AUV_REFERENCE) and a 1 Hz status\n"
@@ -427,6 +430,13 @@ static void usage(FILE *f)
           "  --set DOC.KEY=VALUE override a config value (controller, scenario, vehicle,\n"
           "                      plant, speed, disturbance)\n"
           "  -q, --quiet         no summary\n"
+          "  --check-rt          print what this machine offers a real-time loop (kernel\n"
+          "                      preemption, SCHED_FIFO, mlockall and their limits, CPU\n"
+          "                      governor, isolated CPUs, timer slack, a wake-up latency\n"
+          "                      measured for --duration S, default 2) and a verdict; with\n"
+          "                      --require-rt exit 1 when unfit\n"
+          "  --max-latency US    --check-rt: worst wake-up latency still fit (default 1000,\n"
+          "                      a tenth of the 100 Hz period)\n"
           "  -h, --help, -V, --version\n"
           "\n"
           "Exit status: 0 done, 1 runtime failure (or --require-rt refused), 2 bad arguments\n"
@@ -461,6 +471,8 @@ int main(int argc, char **argv)
                                          {"auto-rearm", no_argument, NULL, 'a'},
                                          {"overrun-limit", required_argument, NULL, 'O'},
                                          {"grace", required_argument, NULL, 'G'},
+                                         {"check-rt", no_argument, NULL, 'K'},
+                                         {"max-latency", required_argument, NULL, 'M'},
                                          {NULL, 0, NULL, 0}};
     static cfg_overrides_t ovr;
     const char *cfile = NULL, *sfile = NULL, *vfile = NULL, *pfile = NULL, *spfile = NULL;
@@ -471,6 +483,8 @@ int main(int argc, char **argv)
     double max_s = 0.0, max_age = 1.0, neutral_after = 0.5, failsafe_after = 2.0, grace = 5.0;
     unsigned long overrun_limit = 0;
     rt_opts_t ro = {80, -1, 0, 256 * 1024};
+    int check_rt = 0;
+    double max_latency_us = 1000.0;
     cfg_error_t err;
 
     log_set_program("auv-target");
@@ -550,6 +564,17 @@ int main(int argc, char **argv)
         case 'a':
             g.auto_rearm = 1;
             break;
+        case 'K':
+            check_rt = 1;
+            break;
+        case 'M':
+            max_latency_us = strtod(optarg, &end);
+            if (*end != '\0' || end == optarg || !(max_latency_us > 0.0) ||
+                !isfinite(max_latency_us)) {
+                log_error("--max-latency: expected microseconds > 0, got '%s'", optarg);
+                return 2;
+            }
+            break;
         case 'O':
             overrun_limit = strtoul(optarg, &end, 10);
             if (*end != '\0' || optarg[0] == '-') {
@@ -584,6 +609,17 @@ int main(int argc, char **argv)
             usage(stderr);
             return 2;
         }
+    }
+    if (check_rt) {
+        if (optind < argc) {
+            log_error("unexpected argument (see --help)");
+            return 2;
+        }
+        static rt_facts_t facts;
+        if (rt_facts_gather(&facts, ro.priority, ro.cpu, max_s > 0.0 ? max_s : 2.0) != 0)
+            return 1;
+        const int fails = rt_facts_report(stdout, &facts, max_latency_us);
+        return fails > 0 && ro.require_rt ? 1 : 0;
     }
     if (optind < argc || cfile == NULL || sfile == NULL) {
         log_error("%s", optind < argc ? "unexpected argument (see --help)"

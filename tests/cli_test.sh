@@ -143,5 +143,31 @@ nf=$(tail -1 "$T/long.csv" | awk -F, '{print NF}')
 n=$(($(wc -l <"$T/long.csv") - 1))
 [ "$n" -gt 100 ] && ok || bad "SIGTERM: only $n rows"
 
+# auv-target --check-rt: a report and a verdict; as a user without real-time rights (nobody,
+# RLIMIT_RTPRIO 0, 8 MiB memlock... whatever the machine gives) --require-rt refuses
+TGT=$BIN/auv-target
+expect_rc 0 "--check-rt" "$TGT" --check-rt --duration 0.3
+for k in preemption SCHED_FIFO mlockall "CPU governor" "isolated CPUs" "timer slack" \
+    "wake-up latency" "verdict:"; do
+    grep -q "$k" "$T/out" && ok || bad "--check-rt prints no '$k' line"
+done
+n=$(grep -c "^  [a-zA-Z ]\{4\}  " "$T/out")
+[ "$n" -ge 9 ] && ok || bad "--check-rt: $n judged lines"
+expect_rc 1 "--check-rt --require-rt, impossible latency" "$TGT" --check-rt --require-rt \
+    --duration 0.2 --max-latency 0.001
+grep -q "verdict: unfit: wake-up latency above the limit" "$T/out" && ok ||
+    bad "--check-rt: no unfit verdict for a 1 ns limit: $(tail -1 "$T/out")"
+expect_rc 0 "--check-rt without --require-rt, unfit" "$TGT" --check-rt --duration 0.2 \
+    --max-latency 0.001
+expect_rc 2 "--max-latency bad" "$TGT" --check-rt --max-latency -3
+one_line_err "--max-latency bad" "max-latency: expected microseconds > 0"
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
+    # unprivileged: no capabilities, RLIMIT_RTPRIO 0 (prlimit, in case limits.conf allows it)
+    expect_rc 1 "--check-rt --require-rt as nobody" setpriv --reuid=65534 --regid=65534 \
+        --clear-groups prlimit --rtprio=0 "$TGT" --check-rt --require-rt --duration 0.2
+    grep -q "FAIL  SCHED_FIFO *refused" "$T/out" && ok || bad "nobody: SCHED_FIFO not refused"
+    grep -q "verdict: unfit: SCHED_FIFO refused" "$T/out" && ok || bad "nobody: verdict: $(tail -1 "$T/out")"
+fi
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

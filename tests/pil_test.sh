@@ -38,16 +38,17 @@ for c in smc pid; do
     done
     grep -q '"cycles": 3001' "$T/pil-$c/target-stats.json" && ok || bad "$c: target stats cycles"
     # the log converter: one row per state, with the command the plant applied (joined on t:
-    # lcm-logger may drop a message where it cannot get the CPU, which is counted)
+    # lcm-logger may drop a message where it cannot get the CPU, which is counted; a state
+    # whose command the logger lost has an empty rudder and is left out of the comparison)
     "$BIN/auv-log2csv" "$T/pil-$c/run.lcmlog" --out "$T/log-$c.csv" 2>/dev/null && ok || bad "log2csv $c"
     res=$(awk -F, 'FNR == 1 { next }
         NR == FNR { cmd[$1] = $17; next }
-        ($1 in cmd) { n++; d = $14 - cmd[$1]; if (d < 0) d = -d; if (d > m) { m = d; at = $1 } }
+        ($1 in cmd) && $14 != "" { n++; d = $14 - cmd[$1]; if (d < 0) d = -d; if (d > m) { m = d; at = $1 } }
         END { printf "%d %g %s", n, m + 0, at }' "$T/pil-$c/plant.csv" "$T/log-$c.csv")
     set -- $res
     [ "$1" -ge 2986 ] && awk "BEGIN{exit !($2 <= 1e-9)}" && ok ||
-        bad "$c: log2csv has $1 of 3001 states, its rudder differs from the plant's by $2 (at t = ${3:-?} s)"
-    echo "pil: $c: the LCM log holds $1 of 3001 states"
+        bad "$c: log2csv has $1 of 3001 states with their command, its rudder differs from the plant's by $2 (at t = ${3:-?} s)"
+    echo "pil: $c: the LCM log holds $1 of 3001 states with their command"
 done
 
 # 2. no heap allocation per cycle: the target's allocation count (LD_PRELOAD counter, LCM's

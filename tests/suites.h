@@ -21,5 +21,6 @@ Suite *reference_suite(void);
 Suite *closedloop_suite(void);
 Suite *link_suite(void);
 Suite *ga_suite(void);
+Suite *rtcheck_suite(void);
 
 #endif

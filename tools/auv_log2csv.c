@@ -78,7 +78,8 @@ int main(int argc, char **argv)
                    "Converts an LCM log of a PIL run to CSV: t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n"
                    "(the state as published, i.e. measured), rudder,elevator,thrust (the command\n"
                    "answering it), psi_d,z_d,theta_d,theta_cmd,ctrl_flags, and rtt_us (command\n"
-                   "log time minus state log time). SI units and radians.\n");
+                   "log time minus state log time). SI units and radians. A state whose command\n"
+                   "is not in the log has those fields empty.\n");
             return 0;
         } else if (c == 'V') {
             printf("auv-log2csv %s\n", AUV_VERSION);
@@ -149,8 +150,10 @@ int main(int argc, char **argv)
     fputs("t,x,y,z,phi,theta,psi,u,v,w,p,q,r,rudder,elevator,thrust,psi_d,z_d,theta_d,"
           "theta_cmd,ctrl_flags,rtt_us\n",
           out);
+    size_t no_cmd = 0;
     for (size_t i = 0; i < nrows; i++) {
         const row_t *r = &rows[i];
+        no_cmd += !r->have_c;
         fprintf(out, "%.6f", r->s.t);
         for (int k = 0; k < 6; k++)
             fprintf(out, ",%.12g", r->s.eta[k]);
@@ -174,7 +177,9 @@ int main(int argc, char **argv)
         log_error("writing %s failed", out_file ? out_file : "standard output");
         return 1;
     }
-    fprintf(stderr, "auv-log2csv: %ld events, %zu states, %ld undecodable\n", events, nrows, bad);
+    fprintf(stderr,
+            "auv-log2csv: %ld events, %zu states (%zu without their command), %ld undecodable\n",
+            events, nrows, no_cmd, bad);
     free(rows);
     return 0;
 }
