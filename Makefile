@@ -16,6 +16,13 @@ STD     := -std=c99 -D_POSIX_C_SOURCE=200809L
 WARN    := -Wall -Wextra -Wpedantic -Wformat=2
 INC     := -Icommon -Iplant -Itarget -Itools -I$(B)/lcmgen
 DEFS    := -DAUV_VERSION='"$(VERSION)"' -DAUV_DATADIR='"$(PREFIX)/share/auv-smc"'
+# make MPI=1: auv-mc and auv-ga spread their runs over MPI ranks (Open MPI's mpicc), in a
+# build of their own
+ifeq ($(MPI),1)
+B       := build/mpi
+CC      := mpicc
+DEFS    += -DAUV_MPI
+endif
 ifeq ($(SAN),1)
 OPT     := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 LDSAN   := -fsanitize=address,undefined
@@ -42,7 +49,8 @@ PLANT_SRC  := plant/integrator.c plant/plant.c
 # controllers, their design, the reference generator: no CVODE, no LCM, no clock
 CTRL_SRC   := target/ctrl.c target/ctrl_cfg.c target/ctrl_pid.c target/ctrl_fpdc.c \
               target/ctrl_smc.c target/design.c target/reference.c
-TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c tools/ga.c tools/ctrl_yaml.c
+TOOLLIB_SRC:= tools/openloop.c tools/closedloop.c tools/metrics.c tools/ga.c tools/ctrl_yaml.c \
+              tools/mc.c tools/par.c
 # the target's real-time support and LCM side (no CVODE)
 RT_SRC     := target/rt.c target/rtcheck.c target/link.c
 
@@ -57,7 +65,8 @@ JAR        := $(B)/java/auv_lcmtypes.jar
 TEST_SRC   := tests/run_tests.c tests/test_cfg.c tests/test_model.c tests/test_integrator.c \
               tests/test_disturbance.c tests/test_plant.c tests/test_rng.c tests/test_smc.c \
               tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c \
-              tests/test_link.c tests/test_ga.c tests/test_rtcheck.c
+              tests/test_link.c tests/test_ga.c tests/test_rtcheck.c \
+              tests/test_mc.c
 
 obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
 
@@ -69,7 +78,7 @@ LIB_TOOLS  := $(B)/lib/libauvtools.a
 LIB_RT     := $(B)/lib/libauvrt.a
 LIB_LCMT   := $(B)/lib/libauvlcmtypes.a
 LIBS       := $(LIB_TOOLS) $(LIB_CTRL) $(LIB_PLANT) $(LIB_MODEL) $(LIB_COMMON)
-TOOL_BINS  := auv-sim auv-design auv-fis auv-table4 auv-ga auv-report
+TOOL_BINS  := auv-sim auv-design auv-fis auv-table4 auv-ga auv-report auv-mc
 PIL_BINS   := auv-plant auv-target auv-log2csv
 BINS       := $(addprefix $(B)/bin/,$(TOOL_BINS) $(PIL_BINS)) $(B)/bin/auv-pil \
               $(B)/bin/bench-plant $(B)/bin/bench-rtt $(B)/bin/bench-ctrl
@@ -192,6 +201,7 @@ check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/p
 	AUV_SAN=$(SAN) tests/pil_test.sh $(B)/bin
 	tests/faults_test.sh $(B)/bin
 	tests/demo_test.sh $(B)/bin
+	AUV_SAN=$(SAN) tests/mc_test.sh $(B)/bin
 ifneq ($(SAN),1)
 	tests/deploy_test.sh $(B)/bin
 	tests/twohost_test.sh $(B)/bin

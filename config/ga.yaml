@@ -23,3 +23,12 @@ robust: mean                # with several scenarios: mean or worst of their J
 chatter_weight: 0           # beyond the paper: J += weight * total variation of the fin [rad]
 fitness_integrator: rk4     # rk4 (fast, the sample rate) or plant (config/plant.yaml as is);
                             # auv-ga reports the tuned pair re-evaluated with the plant's own
+# Beyond the paper: a robust fitness. With count > 0 each training scenario is run over that
+# many plants drawn by the campaign (auv-mc's file; the same plants for every chromosome),
+# and J is their mean or 90th percentile. Costs count times the simulations: run it with MPI
+# (mpirun -np R build/mpi/bin/auv-ga ..., README: Monte Carlo and MPI).
+plants:
+  count: 0                  # 0: the training scenarios as they are (the paper)
+  vary: mc/robustness.yaml  # relative to the config folder
+  seed: 7
+  statistic: mean           # mean or p90

@@ -39,6 +39,19 @@ int model_init(model_t *self, const model_params_t *p, const model_uncertainty_t
     self->I_xx = is * p->mass.I_xx;
     self->I_yy = is * p->mass.I_yy;
     self->I_zz = is * p->mass.I_zz;
+    /* hydrodynamic uncertainty (Monte Carlo campaigns): the coefficient groups are structs of
+     * doubles only, scaled as a whole; the added-mass cross terms (Munk moment, ...) are
+     * products of added-mass coefficients and scale with them */
+    const double as = unc ? unc->added_mass_scale : 1.0;
+    const double ds = unc ? unc->damping_scale : 1.0;
+    double *am = (double *)&self->p.added, *cr = (double *)&self->p.cross;
+    double *dr = (double *)&self->p.drag;
+    for (size_t i = 0; i < sizeof self->p.added / sizeof(double); i++)
+        am[i] *= as;
+    for (size_t i = 0; i < sizeof self->p.cross / sizeof(double); i++)
+        cr[i] *= as;
+    for (size_t i = 0; i < sizeof self->p.drag / sizeof(double); i++)
+        dr[i] *= ds;
     model_mass_matrix(&self->p, self->m, self->I_xx, self->I_yy, self->I_zz, self->M);
 
     for (int i = 0; i < 6; i++)

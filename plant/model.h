@@ -106,9 +106,12 @@ typedef struct {
 
 /** Plant uncertainty: the simulated vehicle differs from the nominal one (seed section 3.2). */
 typedef struct {
-    double mass_scale;    /**< multiplier on the rigid-body mass m [-] */
-    double inertia_scale; /**< multiplier on I_xx, I_yy, I_zz [-] */
-    int scale_weight;     /**< 1: the weight W scales with the mass too; 0: re-ballasted [-] */
+    double mass_scale;       /**< multiplier on the rigid-body mass m [-] */
+    double inertia_scale;    /**< multiplier on I_xx, I_yy, I_zz [-] */
+    int scale_weight;        /**< 1: the weight W scales with the mass too; 0: re-ballasted [-] */
+    double added_mass_scale; /**< multiplier on every added-mass coefficient and on the
+                                  cross terms built from them (Prestero 2001, 3.6) [-] */
+    double damping_scale;    /**< multiplier on every drag coefficient (Prestero 3.2) [-] */
 } model_uncertainty_t;
 
 /** Inputs held over one integration interval. */

@@ -36,6 +36,10 @@ static const cfg_field_t unc_fields[] = {
     CFG_DBL(model_uncertainty_t, inertia_scale, "inertia_scale", CFG_POS | CFG_HAS_HI, 0.0, 10.0,
             1.0, ""),
     CFG_BOOLF(model_uncertainty_t, scale_weight, "scale_weight", 0, 0),
+    CFG_DBL(model_uncertainty_t, added_mass_scale, "added_mass_scale", CFG_POS | CFG_HAS_HI, 0.0,
+            10.0, 1.0, ""),
+    CFG_DBL(model_uncertainty_t, damping_scale, "damping_scale", CFG_POS | CFG_HAS_HI, 0.0, 10.0,
+            1.0, ""),
 };
 static const cfg_schema_t unc_schema = CFG_SCHEMA("uncertainty", unc_fields, NULL);
 

@@ -7,7 +7,7 @@ set -u
 BIN=${1:-build/bin}
 . "$(dirname "$0")/lib.sh"
 
-DEMO_DURATION=15 DEMO_RT_SECONDS=3 \
+DEMO_DURATION=15 DEMO_RT_SECONDS=3 DEMO_MC_RUNS=24 \
     DEMO_GA_ARGS="--set ga.population=8 --set ga.generations=2 --duration 15 -q" \
     tools/demo.sh "$BIN" "$T/demo" >"$T/out.txt" 2>&1 && ok || bad "demo pipeline: $(tail -5 "$T/out.txt")"
 D=$T/demo
@@ -24,7 +24,18 @@ for s in scenario-1 scenario-2; do
     [ -s "$D/pil/smc-ga-$s.png" ] && ok || bad "missing robustness run $s"
 done
 # every progress step was shown
-[ "$(grep -c '^demo \[[1-6]/6\]' "$T/out.txt")" -eq 6 ] && ok || bad "progress lines: $(grep -c '^demo \[' "$T/out.txt")"
+[ "$(grep -c '^demo \[[1-7]/7\]' "$T/out.txt")" -eq 7 ] && ok || bad "progress lines: $(grep -c '^demo \[' "$T/out.txt")"
+# the robustness campaign: every controller over the same plants, and its row in the report
+for c in pid smc smc-ga fpdc; do
+    [ -s "$D/mc/$c/summary.json" ] && [ "$(wc -l <"$D/mc/$c/runs.csv")" -eq 25 ] && ok ||
+        bad "Monte Carlo of $c missing or not 24 runs"
+done
+cut -d, -f4-11 "$D/mc/pid/runs.csv" >"$T/p1"
+cut -d, -f4-11 "$D/mc/fpdc/runs.csv" >"$T/p2"
+cmp -s "$T/p1" "$T/p2" && ok || bad "the controllers' campaigns drew different plants"
+pr=$(grep -o '"pass_rate": [0-9.]*' "$D/mc/smc-ga/summary.json" | awk '{printf "%.1f", 100 * $2}')
+grep -q "^| proposed SMC | $pr % |" "$D/report.md" && ok ||
+    bad "report's robustness row for the proposed SMC does not show its pass rate $pr %"
 # every number finite: no nan or inf anywhere in the report
 grep -Eiwq 'nan|-?inf' "$D/report.md" && bad "non-finite number in the report: $(grep -Eiwo 'nan|-?inf' "$D/report.md" | head -3)" || ok
 # self-contained HTML: every figure of the Markdown embedded, no file reference

@@ -26,7 +26,7 @@ for b in "$T"/inst/opt/auv/bin/*; do
         bad "no man page for $n"
     fi
 done
-[ "$nb" -eq 10 ] && ok || bad "make install: $nb binaries, expected 10"
+[ "$nb" -eq 11 ] && ok || bad "make install: $nb binaries, expected 11"
 # the options a user looks up are in the pages
 gzip -dc "$T/inst/opt/auv/share/man/man1/auv-target.1.gz" | grep -q 'check\\-rt' && ok ||
     bad "auv-target(1) does not document --check-rt"

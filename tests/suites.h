@@ -22,5 +22,6 @@ Suite *closedloop_suite(void);
 Suite *link_suite(void);
 Suite *ga_suite(void);
 Suite *rtcheck_suite(void);
+Suite *mc_suite(void);
 
 #endif

@@ -111,7 +111,7 @@ START_TEST(uncertainty_scales_mass_and_inertia_only)
     model_params_t p;
     tu_vehicle(&p);
     model_t a, b;
-    model_uncertainty_t u = {1.15, 1.35, 0};
+    model_uncertainty_t u = {1.15, 1.35, 0, 1.0, 1.0};
     ck_assert_int_eq(model_init(&a, &p, NULL), 0);
     ck_assert_int_eq(model_init(&b, &p, &u), 0);
     ck_assert_double_eq_tol(b.m, 1.15 * a.m, 1e-12);

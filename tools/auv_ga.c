@@ -20,7 +20,9 @@
 #include "ctrl_yaml.h"
 #include "ga.h"
 #include "log.h"
+#include "mc.h"
 #include "metrics.h"
+#include "par.h"
 #include "paths.h"
 #include "reference.h"
 #include "timeutil.h"
@@ -36,6 +38,14 @@ typedef struct {
     char scenario[256]; /**< relative to the config folder, or absolute */
 } ga_training_t;
 
+/* A robust fitness: each training scenario over plants drawn by a Monte Carlo campaign. */
+typedef struct {
+    int count;      /**< plants per training scenario; 0: the scenarios as they are */
+    char vary[256]; /**< campaign file (relative to the config folder, or absolute) */
+    uint64_t seed;  /**< the campaign seed: the same plants for every chromosome */
+    int statistic;  /**< 0 mean, 1 p90 of J over the plants */
+} ga_plants_t;
+
 typedef struct {
     int population, genes;
     double p_crossover, p_mutation;
@@ -47,6 +57,7 @@ typedef struct {
     int robust;             /**< 0 mean, 1 worst */
     double chatter_weight;  /**< [J units per rad of fin travel] */
     int fitness_integrator; /**< 0 rk4, 1 plant */
+    ga_plants_t plants;
 } ga_cfg_t;
 
 static const cfg_field_t hr_fields[] = {
@@ -78,6 +89,24 @@ static const cfg_field_t tr_fields[] = {CFG_STRF(ga_training_t, scenario, "scena
 static const cfg_schema_t tr_schema = CFG_SCHEMA("training", tr_fields, NULL);
 static const char *const robust_names[] = {"mean", "worst", NULL};
 static const char *const integ_names[] = {"rk4", "plant", NULL};
+static const char *const stat_names[] = {"mean", "p90", NULL};
+static const cfg_field_t plants_fields[] = {
+    CFG_INTF(ga_plants_t, count, "count", CFG_RANGE, 0, 100000, 0),
+    CFG_STRF(ga_plants_t, vary, "vary", 0),
+    CFG_U64F(ga_plants_t, seed, "seed", 0, 1),
+    CFG_ENUMF(ga_plants_t, statistic, "statistic", 0, stat_names, 0),
+};
+static int plants_validate(const void *obj, cfg_invalid_t *inv)
+{
+    const ga_plants_t *p = obj;
+    if (p->count > 0 && p->vary[0] == '\0') {
+        snprintf(inv->key, sizeof inv->key, "vary");
+        snprintf(inv->reason, sizeof inv->reason, "drawn plants (count > 0) need a campaign file");
+        return -1;
+    }
+    return 0;
+}
+static const cfg_schema_t plants_schema = CFG_SCHEMA("plants", plants_fields, plants_validate);
 
 static const cfg_field_t ga_fields[] = {
     CFG_INTF(ga_cfg_t, population, "population", CFG_RANGE, 4, GA_MAX_POP, 50),
@@ -93,6 +122,7 @@ static const cfg_field_t ga_fields[] = {
     CFG_ENUMF(ga_cfg_t, robust, "robust", 0, robust_names, 0),
     CFG_DBL(ga_cfg_t, chatter_weight, "chatter_weight", CFG_NONNEG, 0.0, 0.0, 0.0, ""),
     CFG_ENUMF(ga_cfg_t, fitness_integrator, "fitness_integrator", 0, integ_names, 0),
+    CFG_SUBF(ga_cfg_t, plants, "plants", 0, plants_schema),
 };
 static const cfg_schema_t ga_schema = CFG_SCHEMA("ga", ga_fields, NULL);
 
@@ -108,6 +138,8 @@ typedef struct {
     int robust;
     double chatter_weight;
     int jobs;
+    const ga_plants_t *plants; /**< drawn plants (count 0: none) */
+    const mc_spec_t *spec;     /**< their campaign */
     /* the current batch */
     const double *x;
     double *J;
@@ -126,25 +158,56 @@ static double fitness(const evalctx_t *e, double eta, double phi)
     p->eta = eta;
     p->phi = phi;
     double acc = 0.0;
+    const int np = e->plants != NULL ? e->plants->count : 0;
+    double *Jp = np > 0 ? malloc(2 * (size_t)np * sizeof *Jp) : NULL;
+    scenario_t *drawn = np > 0 ? malloc(sizeof *drawn) : NULL;
+    if (np > 0 && (Jp == NULL || drawn == NULL)) {
+        free(Jp);
+        free(drawn);
+        free(c);
+        return INFINITY;
+    }
     for (int s = 0; s < e->n_scn; s++) {
-        const cl_setup_t su = {e->vehicle, e->settings, &e->scn[s], c, e->speed};
-        cl_trace_t tr;
-        char err[512];
         double J = INFINITY;
-        if (closedloop_run(&su, NULL, &tr, NULL, err, sizeof err) == 0 && tr.n > 1) {
-            metrics_t m;
-            metrics_compute(&tr, &e->scn[s], e->settings->sample_period, &m);
-            const double T = tr.s[tr.n - 1].t - tr.s[0].t;
-            J = e->plane == 0 ? m.J_horizontal + e->chatter_weight * m.rudder.tv_per_s * T
-                              : m.J_vertical + e->chatter_weight * m.elevator.tv_per_s * T;
+        for (int i = 0; i < (np > 0 ? np : 1); i++) {
+            const scenario_t *run = &e->scn[s];
+            if (np > 0) { /* plant i of the campaign, the same for every chromosome */
+                double d[MC_NVAR];
+                mc_make_run(e->spec, &e->scn[s], e->plants->seed, i, d, drawn);
+                run = drawn;
+            }
+            const cl_setup_t su = {e->vehicle, e->settings, run, c, e->speed};
+            cl_trace_t tr;
+            char err[512];
+            double Ji = INFINITY;
+            if (closedloop_run(&su, NULL, &tr, NULL, err, sizeof err) == 0 && tr.n > 1) {
+                metrics_t m;
+                metrics_compute(&tr, run, e->settings->sample_period, &m);
+                const double T = tr.s[tr.n - 1].t - tr.s[0].t;
+                Ji = e->plane == 0 ? m.J_horizontal + e->chatter_weight * m.rudder.tv_per_s * T
+                                   : m.J_vertical + e->chatter_weight * m.elevator.tv_per_s * T;
+            }
+            closedloop_free(&tr);
+            if (np == 0)
+                J = Ji;
+            else
+                Jp[i] = isfinite(Ji) ? Ji : NAN;
         }
-        closedloop_free(&tr);
+        if (np > 0) { /* the plants' mean or 90th percentile; a failed plant fails the pair */
+            mc_stats_t st;
+            mc_stats(Jp, (size_t)np, Jp + np, &st);
+            J = st.n_nan > 0                ? INFINITY
+                : e->plants->statistic == 1 ? mc_quantile_sorted(Jp + np, st.n, 0.90)
+                                            : st.mean;
+        }
         if (!isfinite(J)) {
             acc = INFINITY;
             break;
         }
         acc = e->robust ? fmax(acc, J) : acc + J / e->n_scn;
     }
+    free(Jp);
+    free(drawn);
     free(c);
     return acc;
 }
@@ -161,15 +224,22 @@ static void *worker(void *arg)
     return NULL;
 }
 
+/* The batch's evaluations: MPI ranks take contiguous blocks (par.h), threads share a block,
+ * and every rank ends with all of J, so that the GA goes on identically on every rank. */
 static int eval_batch(void *user, const double *x, int n, double *J)
 {
     evalctx_t *e = user;
+    size_t lo, hi;
+    par_block((size_t)n, &lo, &hi);
+    for (int i = 0; i < n; i++)
+        J[i] = 0.0;
     e->x = x;
     e->J = J;
-    e->n = n;
-    e->next = 0;
+    e->n = (int)hi;
+    e->next = (int)lo;
     pthread_t th[64];
-    const int nt = e->jobs < n ? e->jobs : n;
+    const int nb = (int)(hi - lo);
+    const int nt = e->jobs < nb ? e->jobs : nb;
     int started = 0;
     for (int t = 1; t < nt; t++)
         if (pthread_create(&th[started], NULL, worker, e) == 0)
@@ -177,7 +247,7 @@ static int eval_batch(void *user, const double *x, int n, double *J)
     worker(e); /* the calling thread works too */
     for (int t = 0; t < started; t++)
         pthread_join(th[t], NULL);
-    return 0;
+    return par_allgather(J, (size_t)n, 1);
 }
 
 typedef struct {
@@ -253,7 +323,7 @@ static void usage(FILE *f)
         f);
 }
 
-int main(int argc, char **argv)
+static int ga_main(int argc, char **argv)
 {
     static const struct option opts[] = {{"plane", required_argument, NULL, 'P'},
                                          {"config", required_argument, NULL, 'g'},
@@ -277,6 +347,7 @@ int main(int argc, char **argv)
     const char *hist = NULL, *name = "proposed SMC";
     char gb[512], cb[512], vb[512], pb[512], spb[512];
     long seed = -1, jobs = sysconf(_SC_NPROCESSORS_ONLN), grid = 0;
+    int jobs_given = 0;
     int evaluate = 0, quiet = 0, c;
     double duration = 0.0;
     cfg_error_t err;
@@ -305,6 +376,7 @@ int main(int argc, char **argv)
             break;
         case 'j':
             jobs = strtol(optarg, &end, 10);
+            jobs_given = 1;
             if (*end != '\0' || jobs < 1 || jobs > 64) {
                 log_error("--jobs: expected 1..64, got '%s'", optarg);
                 return 2;
@@ -377,6 +449,13 @@ int main(int argc, char **argv)
     }
     if (jobs < 1)
         jobs = 1;
+    const int root = par_rank() == 0;
+    if (!root) { /* rank 0 speaks and writes for all */
+        quiet = 1;
+        log_set_level(LOG_QUIET);
+    }
+    if (par_size() > 1 && !jobs_given)
+        jobs = 1;
     static ga_cfg_t gc;
     static model_params_t vehicle;
     static plant_settings_t set;
@@ -427,8 +506,23 @@ int main(int argc, char **argv)
     if (seed >= 0)
         gc.seed = (uint64_t)seed;
 
-    evalctx_t e = {&vehicle,          &fit,      &sp,  &base, scn, nscn, 0, gc.robust,
-                   gc.chatter_weight, (int)jobs, NULL, NULL,  0,   0};
+    static mc_spec_t spec;
+    if (gc.plants.count > 0) {
+        char buf[512];
+        const char *path = gc.plants.vary[0] == '/' ? gc.plants.vary
+                                                    : paths_config(gc.plants.vary, buf, sizeof buf);
+        if (mc_spec_load(path, &spec, &ovr, &err) != 0) {
+            log_error("%s", err.msg);
+            return 2;
+        }
+        if (!quiet)
+            fprintf(stderr,
+                    "auv-ga: robust fitness: the %s of J over %d plants drawn by %s (seed %llu)\n",
+                    gc.plants.statistic ? "90th percentile" : "mean", gc.plants.count, path,
+                    (unsigned long long)gc.plants.seed);
+    }
+    evalctx_t e = {&vehicle,          &fit,      &sp,        &base, scn,  nscn, 0, gc.robust,
+                   gc.chatter_weight, (int)jobs, &gc.plants, &spec, NULL, NULL, 0, 0};
     if (evaluate || grid) {
         e.plane = strcmp(plane, "heading") == 0 ? 0 : 1;
         const ga_range_t *rg = e.plane == 0 ? &gc.heading : &gc.depth;
@@ -443,7 +537,8 @@ int main(int argc, char **argv)
             const double x[2] = {eta, phi};
             double J;
             eval_batch(&e, x, 1, &J);
-            printf("%.9g\n", J);
+            if (root)
+                printf("%.9g\n", J);
             return isfinite(J) ? 0 : 1;
         }
         const int n = (int)(grid * grid);
@@ -463,6 +558,11 @@ int main(int argc, char **argv)
             fprintf(stderr, "auv-ga: %s grid %ld x %ld (%d simulations, %ld jobs)\n", plane, grid,
                     grid, n, jobs);
         eval_batch(&e, x, n, J);
+        if (!root) {
+            free(x);
+            free(J);
+            return 0;
+        }
         FILE *f = fopen(out, "w");
         if (f == NULL) {
             log_error("cannot write %s: %s", out, strerror(errno));
@@ -488,7 +588,7 @@ int main(int argc, char **argv)
     }
 
     FILE *hf = NULL;
-    if (hist != NULL) {
+    if (hist != NULL && root) {
         if ((hf = fopen(hist, "w")) == NULL) {
             log_error("cannot write %s: %s", hist, strerror(errno));
             return 2;
@@ -560,17 +660,22 @@ int main(int argc, char **argv)
         double J;
         eval_batch(&e2, x, 1, &J);
         const double d = k == 0 ? 180.0 / 3.14159265358979323846 : 1.0;
-        fprintf(stderr,
-                "auv-ga: %s: eta %.6g %s, phi %.6g %s, J %.6g (%s fitness runs), %.6g with the "
-                "plant's own integrator (%+.3f %%); %d generations, %ld simulations\n",
-                k == 0 ? "heading" : "depth", res[k].x[0] * d, k == 0 ? "deg/s" : "m/s",
-                res[k].x[1] * d, k == 0 ? "deg" : "m", res[k].best,
-                gc.fitness_integrator == 0 ? "RK4" : "plant", J,
-                100.0 * (J - res[k].best) / res[k].best, res[k].generations, res[k].evaluations);
+        if (root)
+            fprintf(stderr,
+                    "auv-ga: %s: eta %.6g %s, phi %.6g %s, J %.6g (%s fitness runs), %.6g with the "
+                    "plant's own integrator (%+.3f %%); %d generations, %ld simulations\n",
+                    k == 0 ? "heading" : "depth", res[k].x[0] * d, k == 0 ? "deg/s" : "m/s",
+                    res[k].x[1] * d, k == 0 ? "deg" : "m", res[k].best,
+                    gc.fitness_integrator == 0 ? "RK4" : "plant", J,
+                    100.0 * (J - res[k].best) / res[k].best, res[k].generations,
+                    res[k].evaluations);
     }
-    fprintf(stderr, "auv-ga: %ld simulations in %.1f s (%.1f per second, %ld jobs)\n", total_evals,
-            wall, wall > 0 ? (double)total_evals / wall : 0.0, jobs);
-    if (out != NULL) {
+    if (root)
+        fprintf(stderr,
+                "auv-ga: %ld simulations in %.1f s (%.1f per second, %d rank%s x %ld jobs)\n",
+                total_evals, wall, wall > 0 ? (double)total_evals / wall : 0.0, par_size(),
+                par_size() > 1 ? "s" : "", jobs);
+    if (out != NULL && root) {
         FILE *f = fopen(out, "w");
         char hdr[1024];
         snprintf(
@@ -589,4 +694,13 @@ int main(int argc, char **argv)
         fprintf(stderr, "auv-ga: wrote %s\n", out);
     }
     return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (par_init(&argc, &argv) != 0)
+        return 1;
+    const int rc = ga_main(argc, argv);
+    par_finalize();
+    return rc;
 }

@@ -11,10 +11,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cfg.h"
 #include "ctrl_cfg.h"
 #include "log.h"
+#include "mc.h"
 #include "metrics.h"
 #include "paths.h"
 #include "plant_cfg.h"
@@ -395,6 +397,89 @@ int main(int argc, char **argv)
         snprintf(rel, sizeof rel, "pil/smc-ga-%s.png", scns[j]);
         snprintf(cap, sizeof cap, "Proposed SMC, %s", sc[2 + j].name);
         image(rel, cap);
+    }
+
+    /* the Monte Carlo campaign (auv-mc), when make demo ran it */
+    char mp[1024];
+    snprintf(mp, sizeof mp, "%s/mc/smc-ga/summary.json", dir);
+    if (access(mp, R_OK) == 0) {
+        heading(2, "Robustness over drawn plants (Monte Carlo)");
+        const double nr = json_num(mp, NULL, "runs");
+        /* the distributions as the campaign file has them (one source of truth) */
+        static mc_spec_t spec;
+        char sb[512], dists[1024] = "";
+        cfg_error_t cerr;
+        if (mc_spec_load(paths_config("mc/robustness.yaml", sb, sizeof sb), &spec, NULL, &cerr) ==
+            0) {
+            for (int k = 0; k < MC_NVAR; k++) {
+                const mc_dist_t *d = &spec.var[k];
+                const double sc = k == MC_PSI0 ? R2D : 1.0;
+                const size_t l = strlen(dists);
+                if (d->kind == MC_UNIFORM)
+                    snprintf(dists + l, sizeof dists - l, "%s%s uniform %.3g..%.3g", l ? "; " : "",
+                             mc_var_names[k], d->lo * sc, d->hi * sc);
+                else if (d->kind == MC_NORMAL)
+                    snprintf(dists + l, sizeof dists - l, "%s%s normal %.3g +- %.3g in %.3g..%.3g",
+                             l ? "; " : "", mc_var_names[k], d->mean * sc, d->sd * sc, d->lo * sc,
+                             d->hi * sc);
+            }
+        } else {
+            log_warn("%s", cerr.msg);
+        }
+        snprintf(t, sizeof t,
+                 "Beyond the paper's two hand-picked scenarios: test case 1 over %.0f plants drawn "
+                 "by config/mc/robustness.yaml (seed %.0f), the same plants for every controller "
+                 "(%s; initial_psi in deg, initial_z in m, the rest multipliers on the nominal "
+                 "vehicle, the Eq. 28 disturbance and the sensor noise; disturbance and noise "
+                 "seeds drawn per run). The controllers keep their nominal design. RK4 at the "
+                 "sample rate. A run passes with a final heading error under %.1f deg, a depth "
+                 "error under %.1f m after 10 s, and under %.0f s of fin saturation. Percentiles "
+                 "over the runs; the worst run's index re-runs it alone (auv-mc --run I).",
+                 nr, json_num(mp, NULL, "seed"), dists,
+                 json_num(mp, "limits", "heading_final_error_limit") * R2D,
+                 json_num(mp, "limits", "depth_error_limit"),
+                 json_num(mp, "limits", "saturation_limit_s"));
+        para(t);
+        table_begin();
+        table_row("| controller | pass rate | J_horizontal mean / p95 / worst (run) | J_vertical "
+                  "mean / p95 / worst (run) | final heading error p95 | depth error p95 | "
+                  "saturation p95 |",
+                  1);
+        table_row("|---|---|---|---|---|---|---|", 2);
+        double best_pass = -1.0;
+        int best = 0;
+        for (int i = 0; i < 4; i++) {
+            char cp[1024];
+            snprintf(cp, sizeof cp, "%s/mc/%s/summary.json", dir, ctrls[i]);
+            const double pr = json_num(cp, NULL, "pass_rate");
+            if (pr > best_pass) {
+                best_pass = pr;
+                best = i;
+            }
+            snprintf(t, sizeof t,
+                     "| %s | %.1f %% | %.3g / %.3g / %.3g (%.0f) | %.3g / %.3g / %.3g (%.0f) | "
+                     "%.2f deg | %.2f m | %.1f s |",
+                     cnames[i], 100.0 * pr, json_num(cp, "J_horizontal", "mean"),
+                     json_num(cp, "J_horizontal", "p95"), json_num(cp, "J_horizontal", "max"),
+                     json_num(cp, "J_horizontal", "worst_run"), json_num(cp, "J_vertical", "mean"),
+                     json_num(cp, "J_vertical", "p95"), json_num(cp, "J_vertical", "max"),
+                     json_num(cp, "J_vertical", "worst_run"),
+                     json_num(cp, "heading_final_error", "p95") * R2D,
+                     json_num(cp, "depth_max_error", "p95"),
+                     json_num(cp, "saturation_time_s", "p95"));
+            table_row(t, 0);
+        }
+        table_end();
+        snprintf(t, sizeof t, "Most robust by pass rate: %s (%.1f %% of the plants).", cnames[best],
+                 100.0 * best_pass);
+        para(t);
+        for (int i = 0; i < 4; i++) {
+            char rel[128], cap[256];
+            snprintf(rel, sizeof rel, "mc/%s/hist.png", ctrls[i]);
+            snprintf(cap, sizeof cap, "%s over the drawn plants: J and the errors", cnames[i]);
+            image(rel, cap);
+        }
+        image("mc/smc-ga/worst.png", "Proposed SMC: the drawn plants of its worst runs");
     }
 
     heading(2, "Real-time segment");

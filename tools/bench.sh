@@ -94,3 +94,28 @@ p50=$2 p99=$3 pmax=$4
 echo "  bare LCM ping-pong:   p50 $b50 p99 $b99 max $bmax us"
 echo "  auv-target (lockstep): p50 $p50 p99 $p99 max $pmax us"
 awk -v a="$p50" -v b="$b50" 'BEGIN { printf "  ratio at p50: %.2f (goal <= 1.3): %s\n", a / b, (a <= 1.3 * b) ? "met" : "NOT met" }'
+
+echo
+echo "== 6. Monte Carlo scaling: 1000 runs of test case 1 (proposed SMC, RK4), auv-mc built with"
+echo "      MPI, one thread per rank: 1 rank (the baseline) against 2 ranks, the same runs"
+if command -v mpirun >/dev/null 2>&1 && env -u MAKEFLAGS -u MFLAGS make -s --no-print-directory MPI=1 \
+    build/mpi/bin/auv-mc >/dev/null 2>&1; then
+    MR="mpirun --oversubscribe"
+    [ "$(id -u)" -eq 0 ] && MR="mpirun --allow-run-as-root --oversubscribe"
+    mcrun() { # ranks outdir
+        $MR -np "$1" build/mpi/bin/auv-mc --controller config/controller/smc-ga.yaml \
+            --scenario config/scenario/test-case-1.yaml --runs 1000 --integrator rk4 --jobs 1 \
+            --out "$2" -q >/dev/null 2>&1
+        grep -o '"wall_s": [0-9.]*' "$2/summary.json" | awk '{print $2}'
+    }
+    w1=$(mcrun 1 "$OUT/mc1")
+    w2=$(mcrun 2 "$OUT/mc2")
+    same=no
+    cmp -s "$OUT/mc1/runs.csv" "$OUT/mc2/runs.csv" && same=yes
+    awk -v a="$w1" -v b="$w2" -v s="$same" 'BEGIN {
+        printf "  1 rank:  %.2f s, %.1f runs/s\n  2 ranks: %.2f s, %.1f runs/s\n", a, 1000 / a, b, 1000 / b
+        printf "  speed-up %.2fx, efficiency %.0f %% (goal >= 1.8x): %s; results identical: %s\n",
+            a / b, 50 * a / b, (a / b >= 1.8) ? "met" : "NOT met", s }'
+else
+    echo "  skipped: no MPI (apt-get install libopenmpi-dev openmpi-bin)"
+fi

@@ -3,9 +3,11 @@
 #   open-loop tests (Fig. 2); GA tuning of the proposed SMC (Fig. 7); test cases 1 and 2 for
 #   the four controllers and robustness scenarios 1 and 2 for the proposed SMC, each through
 #   PIL (plant and target as two processes over LCM, lockstep); Table IV from those runs; a
-#   real-time PIL segment (SCHED_FIFO, 100 Hz, wall clock); out/demo/report.{md,html}.
+#   real-time PIL segment (SCHED_FIFO, 100 Hz, wall clock); a Monte Carlo robustness campaign
+#   (the four controllers over the same drawn plants); out/demo/report.{md,html}.
 # A step whose outputs are newer than its inputs (binaries, config, plot scripts) is reused.
-# Shorter runs for tests: DEMO_DURATION (s per PIL run), DEMO_RT_SECONDS, DEMO_GA_ARGS.
+# Shorter runs for tests: DEMO_DURATION (s per PIL run), DEMO_RT_SECONDS, DEMO_GA_ARGS,
+# DEMO_MC_RUNS (plants of the campaign, default 1000).
 # Usage: tools/demo.sh BINDIR OUTDIR
 set -eu
 BIN=${1:-build/bin}
@@ -13,7 +15,8 @@ OUT=${2:-out/demo}
 DUR=${DEMO_DURATION:-}
 RTS=${DEMO_RT_SECONDS:-30}
 GA_ARGS=${DEMO_GA_ARGS:-}
-mkdir -p "$OUT/ga" "$OUT/pil" "$OUT/rt"
+MCN=${DEMO_MC_RUNS:-1000}
+mkdir -p "$OUT/ga" "$OUT/pil" "$OUT/rt" "$OUT/mc"
 INPUTS=$(find "$BIN" config tools -type f \( -perm -u+x -o -name '*.yaml' -o -name '*.gp' \) 2>/dev/null)
 # stale OUTPUT: true when OUTPUT is missing or older than any input
 stale() {
@@ -21,7 +24,7 @@ stale() {
     for f in $INPUTS; do [ "$f" -nt "$1" ] && return 0; done
     return 1
 }
-N=6
+N=7
 step=0
 t0=$(date +%s)
 say() { step=$((step + 1)); echo "demo [$step/$N] $* ($(($(date +%s) - t0)) s)"; }
@@ -80,6 +83,21 @@ if stale "$OUT/rt/latency.png" || [ "$OUT/ga/smc-ga.yaml" -nt "$OUT/rt/latency.p
     gnuplot -e "hist='$OUT/rt/hist.csv'; log='$OUT/rt/log.csv'; out='$OUT/rt/latency.png'" tools/plot_rt.gp
     grep 'auv-target: \(warning\|.*run ended\)' "$OUT/rt/pil.log" | sed 's/^/  /' || true
 else echo "  up to date"; fi
+
+say "Monte Carlo robustness: the four controllers over the same $MCN drawn plants -> $OUT/mc/"
+for c in pid smc smc-ga fpdc; do
+    cf=config/controller/$c.yaml
+    [ "$c" = smc-ga ] && cf=$OUT/ga/smc-ga.yaml
+    d=$OUT/mc/$c
+    if stale "$d/summary.json" || [ "$cf" -nt "$d/summary.json" ] ||
+        ! grep -q "\"runs\": $MCN," "$d/summary.json"; then
+        # RK4 at the sample rate (the GA's fitness integrator): 1000 runs in seconds, not minutes
+        "$BIN/auv-mc" --controller "$cf" --scenario config/scenario/test-case-1.yaml \
+            --vary config/mc/robustness.yaml --runs "$MCN" --integrator rk4 $dur --out "$d" -q \
+            2>"$d.log" || { echo "demo: Monte Carlo of $c failed:"; tail -5 "$d.log"; exit 1; }
+        echo "  $c: $(grep -o '"pass_rate": [0-9.]*' "$d/summary.json" | awk '{printf "pass rate %.1f %%", 100 * $2}'), $(grep -o '"wall_s": [0-9.]*' "$d/summary.json" | awk '{print $2}') s"
+    else echo "  $c: up to date"; fi
+done
 
 say "report -> $OUT/report.md, $OUT/report.html"
 "$BIN/auv-report" --dir "$OUT" --commit "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)" |

@@ -20,6 +20,7 @@ auv-table4) what="the seed paper's Table IV, computed from closed-loop runs" ;;
 auv-ga) what="tune the SMC switching gain and boundary layer with the seed paper's genetic algorithm" ;;
 auv-report) what="write the demo report (Markdown and HTML) from make demo's outputs" ;;
 auv-log2csv) what="convert an LCM log of a PIL run to CSV" ;;
+auv-mc) what="Monte Carlo robustness campaigns over drawn plants, on threads or MPI ranks" ;;
 *) echo "mkman: no summary for $name" >&2; exit 2 ;;
 esac
 help=$("$bin" --help)
@@ -77,6 +78,7 @@ scenario.yaml; see auv\-target.service.
 .BR auv\-design (1),
 .BR auv\-fis (1),
 .BR auv\-log2csv (1),
+.BR auv\-mc (1),
 .BR lcm\-spy (1),
 .BR lcm\-logger (1),
 .BR systemd.exec (5)

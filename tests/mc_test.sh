@@ -1,0 +1,128 @@
+#!/bin/sh
+# auv-mc as a user runs it: a campaign and its outputs, one run re-run alone by its index,
+# threads that change nothing, bad input; and with MPI (make MPI=1, 2 ranks, oversubscribed)
+# auv-mc and auv-ga equal, bit for bit, to the single process.
+# Usage: tests/mc_test.sh BINDIR   (from the top of the checkout)
+set -u
+BIN=${1:-build/bin}
+. "$(dirname "$0")/lib.sh"
+MC=$BIN/auv-mc
+C=config/controller/smc-ga.yaml
+S=config/scenario/test-case-1.yaml
+Q="--integrator rk4 --duration 60 -q"
+
+# 1. a campaign: 40 runs, every output, a header and one row per run
+# shellcheck disable=SC2086
+"$MC" --controller $C --scenario $S --runs 40 --jobs 2 --out "$T/a" $Q 2>"$T/err" && ok ||
+    bad "campaign: $(cat "$T/err")"
+[ "$(wc -l <"$T/a/runs.csv")" -eq 41 ] && ok || bad "runs.csv has $(wc -l <"$T/a/runs.csv") lines"
+for f in summary.json summary.md worst.csv; do
+    [ -s "$T/a/$f" ] && ok || bad "no $f"
+done
+if command -v gnuplot >/dev/null 2>&1; then
+    for f in hist.png worst.png; do
+        head -c 8 "$T/a/$f" 2>/dev/null | grep -q PNG && ok || bad "$f is not a PNG"
+    done
+fi
+grep -q '"runs": 40' "$T/a/summary.json" && grep -q '"pass_rate": ' "$T/a/summary.json" && ok ||
+    bad "summary.json lacks runs or pass_rate"
+# the summary's mean of J_horizontal is the mean of the column (awk, independently)
+col=$(head -1 "$T/a/runs.csv" | tr ',' '\n' | grep -n '^J_horizontal$' | cut -d: -f1)
+m=$(awk -F, -v c="$col" 'NR > 1 { s += $c; n++ } END { printf "%.6g", s / n }' "$T/a/runs.csv")
+j=$(grep -o '"J_horizontal": {"mean": [-0-9.e+]*' "$T/a/summary.json" | awk '{print $3}')
+awk -v a="$m" -v b="$j" 'BEGIN { exit !(a - b < 1e-5 * (a > 0 ? a : -a) && b - a < 1e-5 * (a > 0 ? a : -a)) }' &&
+    ok || bad "summary mean of J_horizontal $j, the column's mean $m"
+# the plants differ from run to run
+[ "$(cut -d, -f4 "$T/a/runs.csv" | sort -u | wc -l)" -eq 41 ] && ok || bad "mass scales repeat"
+
+# 2. run I alone equals row I of the campaign, bit for bit (and its CSV is a full run)
+for i in 0 23 39; do
+    # shellcheck disable=SC2086
+    "$MC" --controller $C --scenario $S --run $i $Q --csv "$T/run$i.csv" >"$T/one" 2>"$T/err" &&
+        ok || bad "--run $i: $(cat "$T/err")"
+    [ "$(tail -1 "$T/one")" = "$(grep "^$i," "$T/a/runs.csv")" ] && ok ||
+        bad "--run $i differs from the campaign's row $i"
+done
+[ "$(wc -l <"$T/run23.csv")" -eq 6002 ] && ok || bad "--csv of run 23 has $(wc -l <"$T/run23.csv") lines"
+
+# 3. threads change nothing; another seed changes the plants
+# shellcheck disable=SC2086
+"$MC" --controller $C --scenario $S --runs 40 --jobs 1 --out "$T/b" $Q 2>/dev/null
+cmp -s "$T/a/runs.csv" "$T/b/runs.csv" && ok || bad "--jobs 1 and --jobs 2 differ"
+# shellcheck disable=SC2086
+"$MC" --controller $C --scenario $S --runs 40 --seed 8 --out "$T/c" $Q 2>/dev/null
+cmp -s "$T/a/runs.csv" "$T/c/runs.csv" && bad "another seed gave the same runs" || ok
+
+# 4. bad input: exit 2, one line naming the place
+expect2() { # description, grep pattern, args...
+    what=$1; pat=$2; shift 2
+    "$MC" "$@" >/dev/null 2>"$T/err"; rc=$?
+    [ "$rc" -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -q -- "$pat" "$T/err" && ok ||
+        bad "$what: exit $rc, stderr: $(cat "$T/err")"
+}
+expect2 "no scenario" "are required" --controller $C
+expect2 "bad runs" "--runs: expected" --controller $C --scenario $S --runs 0
+printf 'vary:\n  mass_scale: {dist: uniform, lo: 2, hi: 1}\n' >"$T/bad.yaml"
+expect2 "bad campaign" "$T/bad.yaml:2:" --controller $C --scenario $S --vary "$T/bad.yaml"
+printf 'vary:\n  mass_scael: {dist: fixed, value: 1}\n' >"$T/typo.yaml"
+expect2 "unknown key" "$T/typo.yaml:2:3" --controller $C --scenario $S --vary "$T/typo.yaml"
+expect2 "csv without run" "--csv needs --run" --controller $C --scenario $S --csv x.csv
+
+# 5. MPI: two ranks (oversubscribed) equal the single process, bit for bit
+if command -v mpicc >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then
+    # (not the sanitizer build's variables: make check SAN=1 B=... passes them in MAKEFLAGS)
+    env -u MAKEFLAGS -u MFLAGS make -s --no-print-directory MPI=1 build/mpi/bin/auv-mc \
+        build/mpi/bin/auv-ga >"$T/mk" 2>&1 &&
+        ok || bad "make MPI=1: $(tail -5 "$T/mk")"
+    RUN="mpirun --oversubscribe -np 2"
+    [ "$(id -u)" -eq 0 ] && RUN="mpirun --allow-run-as-root --oversubscribe -np 2"
+    MB=build/mpi/bin
+    # the reference: the single process (this build's binary; under the sanitizers, whose
+    # code is compiled differently, the MPI build's own binary run without mpirun)
+    ref=$T/a
+    gab=$BIN/auv-ga
+    if [ "${AUV_SAN:-}" = 1 ]; then
+        # shellcheck disable=SC2086
+        $MB/auv-mc --controller $C --scenario $S --runs 40 --out "$T/a1" $Q 2>/dev/null
+        ref=$T/a1
+        gab=$MB/auv-ga
+    fi
+    # shellcheck disable=SC2086
+    $RUN $MB/auv-mc --controller $C --scenario $S --runs 40 --out "$T/m" $Q \
+        >"$T/mpi.out" 2>&1 && ok || bad "mpirun auv-mc: $(tail -5 "$T/mpi.out")"
+    cmp -s "$ref/runs.csv" "$T/m/runs.csv" && ok || bad "2 MPI ranks: runs.csv differs"
+    grep -v '"ranks"\|"jobs"\|"wall_s"' "$ref/summary.json" >"$T/s1"
+    grep -v '"ranks"\|"jobs"\|"wall_s"' "$T/m/summary.json" >"$T/s2"
+    cmp -s "$T/s1" "$T/s2" && ok || bad "2 MPI ranks: summary.json differs"
+    grep -q '"ranks": 2' "$T/m/summary.json" && ok || bad "the MPI run did not use 2 ranks"
+    G="--plane both --duration 30 --set ga.generations=2 --set ga.population=12 -q"
+    # shellcheck disable=SC2086
+    "$gab" $G --out "$T/ga1.yaml" --history "$T/ga1.csv" 2>/dev/null
+    # shellcheck disable=SC2086
+    $RUN $MB/auv-ga $G --out "$T/ga2.yaml" --history "$T/ga2.csv" >"$T/mpi.out" 2>&1 &&
+        ok || bad "mpirun auv-ga: $(tail -5 "$T/mpi.out")"
+    cmp -s "$T/ga1.yaml" "$T/ga2.yaml" && cmp -s "$T/ga1.csv" "$T/ga2.csv" && ok ||
+        bad "2 MPI ranks: the GA's result or history differs"
+    # the robust fitness over drawn plants, too
+    # shellcheck disable=SC2086
+    "$gab" $G --plane depth --set ga.plants.count=4 --out "$T/gr1.yaml" 2>/dev/null
+    # shellcheck disable=SC2086
+    $RUN $MB/auv-ga $G --plane depth --set ga.plants.count=4 --out "$T/gr2.yaml" \
+        >/dev/null 2>&1
+    cmp -s "$T/gr1.yaml" "$T/gr2.yaml" && ok || bad "2 MPI ranks: the robust GA differs"
+    # shellcheck disable=SC2086
+    "$gab" $G --plane depth --out "$T/gr0.yaml" 2>/dev/null
+    cmp -s "$T/gr1.yaml" "$T/gr0.yaml" && bad "the robust fitness changed nothing" || ok
+    # the Slurm batch script, with mpirun standing in for srun
+    SRUN="$RUN" AUV_MC=$MB/auv-mc AUV_MC_ARGS="$Q" sh tools/slurm/auv-mc.sbatch $C $S 40 "$T/sl" \
+        >"$T/sl.out" 2>&1 && ok || bad "auv-mc.sbatch: $(tail -5 "$T/sl.out")"
+    cmp -s "$ref/runs.csv" "$T/sl/runs.csv" && ok || bad "auv-mc.sbatch: runs.csv differs"
+    SRUN="$RUN" AUV_GA=$MB/auv-ga AUV_GA_ARGS="--duration 30 --set ga.generations=1 --set ga.population=6 -q" \
+        sh tools/slurm/auv-ga.sbatch 2 "$T/sl-ga.yaml" >"$T/slg.out" 2>&1 &&
+        [ -s "$T/sl-ga.yaml" ] && ok || bad "auv-ga.sbatch: $(tail -5 "$T/slg.out")"
+else
+    echo "mc: MPI part skipped: no mpicc/mpirun (apt-get install libopenmpi-dev openmpi-bin)"
+fi
+
+echo "mc: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
