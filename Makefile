@@ -93,6 +93,10 @@ PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthrea
         pil spy valgrind fuzz check-long install-target install-host deb
 all: $(BINS) $(TEST_BIN) $(JAR) $(MANS)
 
+# keep every intermediate (the tools' objects come through a pattern chain): make would
+# delete them after linking, and rebuild them on the next run with that run's flags
+.SECONDARY:
+
 $(B)/obj/%.o: %.c | $(LCM_H)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
@@ -247,7 +251,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_FLAGS   := -g -O1 -fsanitize=fuzzer,address,undefined $(STD) $(INC) $(DEFS)
 FUZZ_CFG_SRC := tests/fuzz/fuzz_cfg.c common/cfg.c common/log.c common/rng.c plant/vehicle_cfg.c \
                 plant/model.c plant/plant_cfg.c plant/disturbance.c plant/noise.c \
-                target/ctrl_cfg.c target/reference.c
+                target/ctrl_cfg.c target/reference.c tools/mc.c
 FUZZ_MSG_SRC := tests/fuzz/fuzz_msg.c target/link.c target/rt.c common/seal.c \
                 $(LCMGEN)/auv_state_t.c
 $(B)/fuzz/fuzz-cfg: $(FUZZ_CFG_SRC)

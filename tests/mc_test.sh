@@ -53,6 +53,23 @@ cmp -s "$T/a/runs.csv" "$T/b/runs.csv" && ok || bad "--jobs 1 and --jobs 2 diffe
 "$MC" --controller $C --scenario $S --runs 40 --seed 8 --out "$T/c" $Q 2>/dev/null
 cmp -s "$T/a/runs.csv" "$T/c/runs.csv" && bad "another seed gave the same runs" || ok
 
+# 3b. interrupted (SIGINT): exit 130, the runs done written with their indices, equal to the
+#     campaign's rows
+# shellcheck disable=SC2086
+"$MC" --controller $C --scenario $S --runs 100000 --jobs 2 --out "$T/int" $Q 2>"$T/int.err" &
+p=$!
+sleep 1.5
+kill -INT $p
+wait $p
+rc=$?
+n=$(($(wc -l <"$T/int/runs.csv") - 1))
+[ "$rc" -eq 130 ] && [ "$n" -ge 2 ] && grep -q "\"runs\": $n," "$T/int/summary.json" &&
+    grep -q '"interrupted": true' "$T/int/summary.json" && ok ||
+    bad "interrupted campaign: exit $rc, $n rows, $(cat "$T/int.err")"
+awk -F, 'NR == FNR { if ($1 < 40) want[$1] = $0; next } FNR > 1 && ($1 in want) && want[$1] != $0 { bad++ }
+    END { exit bad > 0 }' "$T/int/runs.csv" "$T/a/runs.csv" && ok ||
+    bad "interrupted campaign's rows differ from the campaign's"
+
 # 4. bad input: exit 2, one line naming the place
 expect2() { # description, grep pattern, args...
     what=$1; pat=$2; shift 2
@@ -70,8 +87,9 @@ expect2 "csv without run" "--csv needs --run" --controller $C --scenario $S --cs
 
 # 5. MPI: two ranks (oversubscribed) equal the single process, bit for bit
 if command -v mpicc >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then
-    # (not the sanitizer build's variables: make check SAN=1 B=... passes them in MAKEFLAGS)
-    env -u MAKEFLAGS -u MFLAGS make -s --no-print-directory MPI=1 build/mpi/bin/auv-mc \
+    # (not the sanitizer build's variables: make check SAN=1 B=... passes them down in
+    # MAKEFLAGS and in the environment)
+    env -u MAKEFLAGS -u MFLAGS -u SAN -u B make -s --no-print-directory SAN= MPI=1 build/mpi/bin/auv-mc \
         build/mpi/bin/auv-ga >"$T/mk" 2>&1 &&
         ok || bad "make MPI=1: $(tail -5 "$T/mk")"
     RUN="mpirun --oversubscribe -np 2"

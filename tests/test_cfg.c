@@ -12,6 +12,7 @@
 #include "reference.h"
 #include "rng.h"
 #include "disturbance.h"
+#include "mc.h"
 #include "openloop.h"
 #include "plant.h"
 #include "suites.h"
@@ -207,6 +208,7 @@ START_TEST(bad_file_is_rejected_at_its_location)
         ctrl_config_t c;
         scenario_t s;
         speed_params_t sp;
+        mc_spec_t mc;
     } out;
     if (strcmp(schema_name, "vehicle") == 0)
         schema = &vehicle_schema;
@@ -222,6 +224,8 @@ START_TEST(bad_file_is_rejected_at_its_location)
         schema = &scenario_schema;
     else if (strcmp(schema_name, "speed") == 0)
         schema = &speed_schema;
+    else if (strcmp(schema_name, "mc") == 0)
+        schema = &mc_spec_schema;
     ck_assert_msg(schema != NULL, "%s: unknown schema '%s'", path, schema_name);
     cfg_error_t err;
     struct timespec t0, t1;

@@ -10,6 +10,7 @@
 #include <getopt.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,7 +50,21 @@ typedef struct {
     size_t next; /* atomic */
     size_t done; /* atomic */
     double *rec; /* REC_LEN per run, indexed from first */
+    long *idx;   /* after an interruption: the run index of each kept record; NULL: first + i */
 } job_t;
+
+/* SIGINT/SIGTERM: the workers finish the run in hand and stop; what is done is written */
+static volatile sig_atomic_t stop;
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop = 1;
+}
+
+static long run_of(const job_t *j, size_t i)
+{
+    return j->idx != NULL ? j->idx[i] : j->first + (long)i;
+}
 
 static void run_one(const job_t *j, long i, double *rec, FILE *csv)
 {
@@ -87,7 +102,7 @@ static void *worker(void *arg)
     job_t *j = arg;
     for (;;) {
         const size_t k = __atomic_fetch_add(&j->next, 1, __ATOMIC_RELAXED);
-        if (k >= j->hi)
+        if (k >= j->hi || stop)
             break;
         run_one(j, j->first + (long)k, &j->rec[k * REC_LEN], NULL);
         __atomic_fetch_add(&j->done, 1, __ATOMIC_RELAXED);
@@ -113,7 +128,7 @@ static void csv_row(FILE *f, long i, const double *rec)
     fputc('\n', f);
 }
 
-static void jstat(FILE *f, const char *name, const mc_stats_t *s, long first, int last)
+static void jstat(FILE *f, const char *name, const mc_stats_t *s, const job_t *j, int last)
 {
     fprintf(f, "    \"%s\": {", name);
     const char *k[] = {"mean", "sd", "p5", "p50", "p95", "min", "max"};
@@ -125,7 +140,7 @@ static void jstat(FILE *f, const char *name, const mc_stats_t *s, long first, in
             fprintf(f, "\"%s\": null, ", k[i]);
     }
     fprintf(f, "\"worst_run\": %ld, \"n\": %zu, \"undefined\": %zu}%s\n",
-            s->argmax < 0 ? -1 : first + s->argmax, s->n, s->n_nan, last ? "" : ",");
+            s->argmax < 0 ? -1 : run_of(j, (size_t)s->argmax), s->n, s->n_nan, last ? "" : ",");
 }
 
 /* summary.json, summary.md, worst.csv and the plots */
@@ -162,13 +177,15 @@ static int write_outputs(const char *dir, const job_t *j, size_t n, const char *
     const mc_limits_t *L = &j->spec->limits;
     fprintf(f,
             "{\n  \"controller\": \"%s\",\n  \"scenario\": \"%s\",\n  \"runs\": %zu,\n"
-            "  \"first_run\": %ld,\n  \"seed\": %llu,\n  \"failed\": %zu,\n  \"passed\": %zu,\n"
+            "  \"first_run\": %ld,\n  \"interrupted\": %s,\n  \"seed\": %llu,\n  \"failed\": "
+            "%zu,\n  \"passed\": %zu,\n"
             "  \"pass_rate\": %.6f,\n  \"limits\": {\"heading_final_error_limit\": %.9g, "
             "\"depth_error_limit\": %.9g, \"saturation_limit_s\": %.9g},\n  \"metrics\": {\n",
-            cname, sname, n, j->first, (unsigned long long)j->seed, failed, pass,
-            n ? (double)pass / (double)n : 0.0, L->heading_final, L->depth_max, L->saturation);
+            cname, sname, n, j->first, j->idx != NULL ? "true" : "false",
+            (unsigned long long)j->seed, failed, pass, n ? (double)pass / (double)n : 0.0,
+            L->heading_final, L->depth_max, L->saturation);
     for (int k = 0; k < MC_NMETRIC; k++)
-        jstat(f, mc_metric_names[k], &st[k], j->first, k == MC_NMETRIC - 1);
+        jstat(f, mc_metric_names[k], &st[k], j, k == MC_NMETRIC - 1);
     /* wall time and spread last: the only lines that differ between equivalent runs */
     fprintf(f, "  },\n  \"ranks\": %d,\n  \"jobs\": %ld,\n  \"wall_s\": %.3f\n}\n", ranks, jobs,
             wall);
@@ -189,7 +206,7 @@ static int write_outputs(const char *dir, const job_t *j, size_t n, const char *
         for (int k = 0; k < MC_NMETRIC; k++)
             fprintf(f, "| %s | %.4g | %.4g | %.4g | %.4g | %.4g | %.4g (%ld) |\n",
                     mc_metric_names[k], st[k].mean, st[k].sd, st[k].p5, st[k].p50, st[k].p95,
-                    st[k].max, st[k].argmax < 0 ? -1 : j->first + st[k].argmax);
+                    st[k].max, st[k].argmax < 0 ? -1 : run_of(j, (size_t)st[k].argmax));
         fclose(f);
     }
     /* the 20 worst runs by each cost, for the scatter and for re-running them alone */
@@ -206,7 +223,7 @@ static int write_outputs(const char *dir, const job_t *j, size_t n, const char *
                         arg = i;
                 if (arg == n)
                     break;
-                csv_row(f, j->first + (long)arg, &j->rec[arg * REC_LEN]);
+                csv_row(f, run_of(j, arg), &j->rec[arg * REC_LEN]);
                 col[arg] = NAN;
             }
         }
@@ -227,10 +244,12 @@ static int write_outputs(const char *dir, const job_t *j, size_t n, const char *
         int col;
         const char *label;
         double scale;
-    } h[4] = {{REC_METRIC + 0 + 2, "J horizontal [rad^2 s]", 1.0},
-              {REC_METRIC + 1 + 2, "J vertical [m^2 s + rad^2 s]", 1.0},
-              {REC_METRIC + 5 + 2, "final heading error [deg]", 57.29577951308232},
-              {REC_METRIC + 7 + 2, "largest depth error [m]", 1.0}};
+    } h[4] = {
+        {REC_METRIC + mc_metric_index("J_horizontal") + 2, "J horizontal [rad^2 s]", 1.0},
+        {REC_METRIC + mc_metric_index("J_vertical") + 2, "J vertical [m^2 s + rad^2 s]", 1.0},
+        {REC_METRIC + mc_metric_index("heading_final_error") + 2, "final heading error [deg]",
+         57.29577951308232},
+        {REC_METRIC + mc_metric_index("depth_max_error") + 2, "largest depth error [m]", 1.0}};
     for (int k = 0; k < 4; k++) {
         const int mi = h[k].col - 2 - REC_METRIC;
         const double w = (st[mi].max - st[mi].min) * h[k].scale / 30.0;
@@ -461,7 +480,7 @@ int main(int argc, char **argv)
     if (runs < 0)
         runs = spec.runs;
     job_t j = {&vehicle, &set, &sp, &cc, &base, &spec, seed >= 0 ? (uint64_t)seed : spec.seed,
-               0,        0,    0,   0,   0,     NULL};
+               0,        0,    0,   0,   0,     NULL,  NULL};
 
     if (one >= 0) { /* one run alone: its row, and its CSV if asked */
         double rec[REC_LEN];
@@ -485,7 +504,7 @@ int main(int argc, char **argv)
         return rec[REC_OK] != 0.0 || !root ? 0 : 1;
     }
 
-    const size_t n = (size_t)runs;
+    size_t n = (size_t)runs;
     if (root && mkdir(outdir, 0777) != 0 && errno != EEXIST) {
         log_error("cannot create %s: %s", outdir, strerror(errno));
         par_abort(1);
@@ -495,8 +514,15 @@ int main(int argc, char **argv)
         log_error("out of memory for %zu runs", n);
         par_abort(1);
     }
+    for (size_t i = 0; i < n; i++)
+        j.rec[i * REC_LEN + REC_OK] = -1.0; /* not run (yet) */
     par_block(n, &j.lo, &j.hi);
     j.next = j.lo;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
     if (jobs < 0) {
         const long nc = sysconf(_SC_NPROCESSORS_ONLN);
         jobs = par_size() > 1 ? 1 : (nc > 0 ? (nc > 64 ? 64 : nc) : 1);
@@ -515,7 +541,7 @@ int main(int argc, char **argv)
         worker(&j);
     const int tty = isatty(2);
     double last = t0;
-    while (__atomic_load_n(&j.done, __ATOMIC_RELAXED) < j.hi - j.lo) {
+    while (__atomic_load_n(&j.done, __ATOMIC_RELAXED) < j.hi - j.lo && !stop) {
         const struct timespec ts = {0, 100000000L};
         nanosleep(&ts, NULL);
         const double now = (double)time_mono_ns() * 1e-9;
@@ -535,7 +561,26 @@ int main(int argc, char **argv)
         par_abort(1);
     const double wall = (double)time_mono_ns() * 1e-9 - t0;
     int rc = 0;
-    if (root) {
+    const size_t asked = n;
+    const int interrupted = par_max_int(stop != 0);
+    if (interrupted) { /* keep the runs that were done, with their indices */
+        size_t m = 0;
+        j.idx = malloc(n * sizeof *j.idx);
+        if (j.idx == NULL) {
+            log_error("out of memory");
+            par_abort(1);
+        }
+        for (size_t i = 0; i < n; i++)
+            if (j.rec[i * REC_LEN + REC_OK] >= 0.0) {
+                memmove(&j.rec[m * REC_LEN], &j.rec[i * REC_LEN], REC_LEN * sizeof *j.rec);
+                j.idx[m++] = (long)i;
+            }
+        n = m;
+    }
+    if (root && n == 0) {
+        log_error("interrupted before any run completed; nothing written");
+        rc = 130;
+    } else if (root) {
         if (!quiet && tty)
             fputc('\n', stderr);
         char path[1024];
@@ -547,7 +592,7 @@ int main(int argc, char **argv)
         } else {
             csv_header(f);
             for (size_t i = 0; i < n; i++)
-                csv_row(f, (long)i, &j.rec[i * REC_LEN]);
+                csv_row(f, run_of(&j, i), &j.rec[i * REC_LEN]);
             if (fclose(f) != 0) {
                 log_error("writing %s failed", path);
                 rc = 1;
@@ -567,7 +612,13 @@ int main(int argc, char **argv)
                     n, wall, (double)n / wall, failed, 100.0 * (double)pass / (double)n, outdir);
         if (failed > 0)
             rc = 1;
+        if (interrupted) {
+            log_warn("interrupted: %zu of %zu runs done; %s holds them (\"interrupted\": true)", n,
+                     asked, outdir);
+            rc = 130;
+        }
     }
+    free(j.idx);
     free(j.rec);
     par_finalize();
     return rc;

@@ -215,44 +215,78 @@ void mc_result_from_trace(const cl_trace_t *tr, double dt, const mc_limits_t *li
     mc_judge(lim, res);
 }
 
-const char *const mc_metric_names[MC_NMETRIC] = {
-    "J_horizontal",       "J_vertical",          "heading_ise",       "heading_overshoot_pct",
-    "heading_settling_s", "heading_final_error", "depth_ise",         "depth_max_error",
-    "rudder_tv_per_s",    "elevator_tv_per_s",   "saturation_time_s", "rudder_rms"};
+const char *const mc_metric_names[MC_NMETRIC] = {"J_horizontal",
+                                                 "J_vertical",
+                                                 "heading_ise",
+                                                 "heading_iae",
+                                                 "heading_overshoot_pct",
+                                                 "heading_rise_s",
+                                                 "heading_settling_s",
+                                                 "heading_final_error",
+                                                 "depth_ise",
+                                                 "depth_iae",
+                                                 "depth_overshoot_pct",
+                                                 "depth_rise_s",
+                                                 "depth_settling_s",
+                                                 "depth_final_error",
+                                                 "depth_max_error",
+                                                 "rudder_max",
+                                                 "rudder_rms",
+                                                 "rudder_effort",
+                                                 "rudder_tv_per_s",
+                                                 "rudder_sign_changes_per_s",
+                                                 "elevator_max",
+                                                 "elevator_rms",
+                                                 "elevator_effort",
+                                                 "elevator_tv_per_s",
+                                                 "elevator_sign_changes_per_s",
+                                                 "saturation_time_s"};
+
+static double track(const track_metrics_t *t, int k)
+{
+    const double v[6] = {t->ise,
+                         t->iae,
+                         t->overshoot_pct,
+                         t->rise_time_s,
+                         t->settling_time_s,
+                         t->steady_state_error};
+    return v[k];
+}
+
+static double fin(const fin_metrics_t *f, int k)
+{
+    const double v[5] = {f->max_abs, f->rms, f->effort, f->tv_per_s, f->sign_changes_per_s};
+    return v[k];
+}
 
 double mc_metric(const mc_result_t *r, int k)
 {
-    if (!r->ok)
+    if (!r->ok || k < 0 || k >= MC_NMETRIC)
         return NAN;
     const metrics_t *m = &r->m;
-    switch (k) {
-    case 0:
+    if (k == 0)
         return m->J_horizontal;
-    case 1:
+    if (k == 1)
         return m->J_vertical;
-    case 2:
-        return m->heading.ise;
-    case 3:
-        return m->heading.overshoot_pct;
-    case 4:
-        return m->heading.settling_time_s;
-    case 5:
-        return m->heading.steady_state_error;
-    case 6:
-        return m->depth.ise;
-    case 7:
+    if (k < 8)
+        return track(&m->heading, k - 2);
+    if (k < 14)
+        return track(&m->depth, k - 8);
+    if (k == 14)
         return r->depth_max_err;
-    case 8:
-        return m->rudder.tv_per_s;
-    case 9:
-        return m->elevator.tv_per_s;
-    case 10:
-        return r->sat_time;
-    case 11:
-        return m->rudder.rms;
-    default:
-        return NAN;
-    }
+    if (k < 20)
+        return fin(&m->rudder, k - 15);
+    if (k < 25)
+        return fin(&m->elevator, k - 20);
+    return r->sat_time;
+}
+
+int mc_metric_index(const char *name)
+{
+    for (int k = 0; k < MC_NMETRIC; k++)
+        if (strcmp(mc_metric_names[k], name) == 0)
+            return k;
+    return -1;
 }
 
 static int cmp_dbl(const void *a, const void *b)

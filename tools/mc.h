@@ -100,10 +100,14 @@ void mc_result_from_trace(const cl_trace_t *tr, double dt, const mc_limits_t *li
 void mc_judge(const mc_limits_t *lim, mc_result_t *res);
 
 /** The metrics a campaign summarises, by name, in SI units. */
-#define MC_NMETRIC 12
+#define MC_NMETRIC 26
+/** Every metric of metrics_t (Table IV, Eq. 26; SI units, radians), then the campaign's
+ * depth_max_error [m] and saturation_time_s [s]. */
 extern const char *const mc_metric_names[MC_NMETRIC];
 /** Metric k of a result (NaN when the run failed or the metric is undefined). */
 double mc_metric(const mc_result_t *r, int k);
+/** Index of a metric by name, -1 when unknown. */
+int mc_metric_index(const char *name);
 
 /** Statistics of n values (NaNs left out, counted). */
 typedef struct {

@@ -11,6 +11,7 @@
 #include "cfg.h"
 #include "ctrl_cfg.h"
 #include "log.h"
+#include "mc.h"
 #include "plant_cfg.h"
 #include "reference.h"
 #include "vehicle_cfg.h"
@@ -25,6 +26,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         speed_params_t sp;
         dist_params_t d;
         plant_env_t e;
+        mc_spec_t mc;
     } out;
     static const struct {
         const char *doc;
@@ -32,11 +34,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     } s[] = {{"vehicle", &vehicle_schema},   {"plant", &plant_settings_schema},
              {"scenario", &scenario_schema}, {"controller", &ctrl_schema},
              {"speed", &speed_schema},       {"disturbance", &dist_schema},
-             {"plant", &plant_env_schema},   {"maneuver", &run_initial_schema}};
+             {"plant", &plant_env_schema},   {"maneuver", &run_initial_schema},
+             {"mc", &mc_spec_schema}};
     if (size < 1)
         return 0;
     log_set_level(LOG_QUIET);
-    const int k = data[0] % 8;
+    const int k = data[0] % (int)(sizeof s / sizeof s[0]);
     cfg_error_t err;
     err.msg[0] = '\0';
     if (cfg_load_string("fuzz.yaml", (const char *)data + 1, size - 1, s[k].doc, s[k].schema,
