@@ -116,6 +116,7 @@ int main(int argc, char **argv)
         st.seq = g_seq;
         st.run_id = run;
         st.boot_id = 1;
+        st.utime = time_now_us(); /* the target refuses states older than its --max-age */
         st.t = 0.01 * (double)g_seq;
         st.nu[0] = 1.54;
         st.eta[2] = 30.0;
@@ -131,7 +132,11 @@ int main(int argc, char **argv)
         }
         const int64_t t1 = time_mono_ns();
         if (g_answered != g_seq) {
-            lost++;
+            if (++lost >= 20 && done == 0) { /* nothing answers: say so, do not wait for ever */
+                log_error("20 states without an answer (is the %s running, and accepting them?)",
+                          target ? "target" : "pong");
+                return 1;
+            }
             continue;
         }
         if (k >= 0)
