@@ -90,7 +90,7 @@ MANS       := $(addprefix $(B)/man/,$(addsuffix .1,$(HOST_BINS) auv-target))
 PLANT_LDLIBS := $(LIBS) $(SUNDIALS_LIBS) $(LAPACK_LIBS) $(YAML_LIBS) -lm -pthread
 
 .PHONY: all check check-run demo demo-run bench bench-run deps install clean format format-check \
-        pil spy valgrind fuzz check-long install-target install-host deb
+        pil spy valgrind fuzz check-long install-target install-host deb mpi-bins
 all: $(BINS) $(TEST_BIN) $(JAR) $(MANS)
 
 # keep every intermediate (the tools' objects come through a pattern chain): make would
@@ -199,7 +199,7 @@ check:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory check-run
 check-run: $(BINS) $(TEST_BIN) $(JAR) $(B)/tests/libmalloc_count.so $(B)/tests/packet-suite \
-           $(B)/tests/relay
+           $(B)/tests/relay mpi-bins
 	cd tests && ../$(TEST_BIN)
 	tests/cli_test.sh $(B)/bin
 	AUV_SAN=$(SAN) tests/pil_test.sh $(B)/bin
@@ -211,6 +211,14 @@ ifneq ($(SAN),1)
 	tests/twohost_test.sh $(B)/bin
 endif
 
+# The MPI build of auv-mc and auv-ga (as make MPI=1) for the MPI tests and the scaling
+# benchmark, where Open MPI is installed. Its variables are given here, so that those of this
+# make (a check with SAN=1 B=build-san) do not reach it.
+mpi-bins:
+	@if command -v mpicc >/dev/null 2>&1; then \
+	    $(MAKE) --no-print-directory MPI=1 SAN= B=build/mpi build/mpi/bin/auv-mc build/mpi/bin/auv-ga; \
+	else echo "mpi-bins: no mpicc (apt-get install libopenmpi-dev openmpi-bin): MPI build skipped"; fi
+
 demo:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory -s demo-run
@@ -220,7 +228,7 @@ demo-run: $(BINS)
 bench:
 	@tools/deps.sh --if-missing
 	@$(MAKE) --no-print-directory bench-run
-bench-run: $(BINS)
+bench-run: $(BINS) mpi-bins
 	tools/bench.sh $(B)/bin
 
 # the paper's PIL test: test case 1, proposed SMC, target and plant as two processes over LCM

@@ -86,15 +86,11 @@ expect2 "unknown key" "$T/typo.yaml:2:3" --controller $C --scenario $S --vary "$
 expect2 "csv without run" "--csv needs --run" --controller $C --scenario $S --csv x.csv
 
 # 5. MPI: two ranks (oversubscribed) equal the single process, bit for bit
-if command -v mpicc >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then
-    # (not the sanitizer build's variables: make check SAN=1 B=... passes them down in
-    # MAKEFLAGS and in the environment)
-    env -u MAKEFLAGS -u MFLAGS -u SAN -u B make -s --no-print-directory SAN= MPI=1 build/mpi/bin/auv-mc \
-        build/mpi/bin/auv-ga >"$T/mk" 2>&1 &&
-        ok || bad "make MPI=1: $(tail -5 "$T/mk")"
+# (make check builds build/mpi first: make mpi-bins)
+MB=build/mpi/bin
+if [ -x $MB/auv-mc ] && [ -x $MB/auv-ga ] && command -v mpirun >/dev/null 2>&1; then
     RUN="mpirun --oversubscribe -np 2"
     [ "$(id -u)" -eq 0 ] && RUN="mpirun --allow-run-as-root --oversubscribe -np 2"
-    MB=build/mpi/bin
     # the reference: the single process (this build's binary; under the sanitizers, whose
     # code is compiled differently, the MPI build's own binary run without mpirun)
     ref=$T/a
@@ -139,7 +135,7 @@ if command -v mpicc >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1; then
         sh tools/slurm/auv-ga.sbatch 2 "$T/sl-ga.yaml" >"$T/slg.out" 2>&1 &&
         [ -s "$T/sl-ga.yaml" ] && ok || bad "auv-ga.sbatch: $(tail -5 "$T/slg.out")"
 else
-    echo "mc: MPI part skipped: no mpicc/mpirun (apt-get install libopenmpi-dev openmpi-bin)"
+    echo "mc: MPI part skipped: no $MB/auv-mc or mpirun (make mpi-bins; Open MPI installed?)"
 fi
 
 echo "mc: $pass passed, $fail failed"

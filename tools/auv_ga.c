@@ -8,7 +8,6 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -143,8 +142,6 @@ typedef struct {
     /* the current batch */
     const double *x;
     double *J;
-    int n;
-    int next; /**< next index to take (atomic) */
 } evalctx_t;
 
 /* Eq. 26 of one parameter pair, over the training scenarios. */
@@ -212,16 +209,10 @@ static double fitness(const evalctx_t *e, double eta, double phi)
     return acc;
 }
 
-static void *worker(void *arg)
+static void eval_one(void *user, size_t i)
 {
-    evalctx_t *e = arg;
-    for (;;) {
-        const int i = __atomic_fetch_add(&e->next, 1, __ATOMIC_RELAXED);
-        if (i >= e->n)
-            break;
-        e->J[i] = fitness(e, e->x[2 * i], e->x[2 * i + 1]);
-    }
-    return NULL;
+    evalctx_t *e = user;
+    e->J[i] = fitness(e, e->x[2 * i], e->x[2 * i + 1]);
 }
 
 /* The batch's evaluations: MPI ranks take contiguous blocks (par.h), threads share a block,
@@ -235,18 +226,7 @@ static int eval_batch(void *user, const double *x, int n, double *J)
         J[i] = 0.0;
     e->x = x;
     e->J = J;
-    e->n = (int)hi;
-    e->next = (int)lo;
-    pthread_t th[64];
-    const int nb = (int)(hi - lo);
-    const int nt = e->jobs < nb ? e->jobs : nb;
-    int started = 0;
-    for (int t = 1; t < nt; t++)
-        if (pthread_create(&th[started], NULL, worker, e) == 0)
-            started++;
-    worker(e); /* the calling thread works too */
-    for (int t = 0; t < started; t++)
-        pthread_join(th[t], NULL);
+    par_for(lo, hi, e->jobs, eval_one, NULL, e, NULL);
     return par_allgather(J, (size_t)n, 1);
 }
 
@@ -522,7 +502,7 @@ static int ga_main(int argc, char **argv)
                     (unsigned long long)gc.plants.seed);
     }
     evalctx_t e = {&vehicle,          &fit,      &sp,        &base, scn,  nscn, 0, gc.robust,
-                   gc.chatter_weight, (int)jobs, &gc.plants, &spec, NULL, NULL, 0, 0};
+                   gc.chatter_weight, (int)jobs, &gc.plants, &spec, NULL, NULL};
     if (evaluate || grid) {
         e.plane = strcmp(plane, "heading") == 0 ? 0 : 1;
         const ga_range_t *rg = e.plane == 0 ? &gc.heading : &gc.depth;

@@ -9,7 +9,6 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,12 +44,14 @@ typedef struct {
     const scenario_t *base;
     const mc_spec_t *spec;
     uint64_t seed;
-    long first; /* index of the campaign's first run (0, or --run I) */
-    size_t lo, hi;
-    size_t next; /* atomic */
-    size_t done; /* atomic */
-    double *rec; /* REC_LEN per run, indexed from first */
-    long *idx;   /* after an interruption: the run index of each kept record; NULL: first + i */
+    long first;    /* index of the campaign's first run (0, or --run I) */
+    size_t lo, hi; /* this rank's block */
+    double *rec;   /* REC_LEN per run, indexed from first */
+    /* progress on standard error (the calling thread's ticks) */
+    size_t n_all;    /* runs of the campaign */
+    double t0, last; /* [s] monotonic */
+    int quiet, tty;
+    long *idx; /* after an interruption: the run index of each kept record; NULL: first + i */
 } job_t;
 
 /* SIGINT/SIGTERM: the workers finish the run in hand and stop; what is done is written */
@@ -97,17 +98,24 @@ static void run_one(const job_t *j, long i, double *rec, FILE *csv)
         rec[REC_METRIC + k] = mc_metric(&res, k);
 }
 
-static void *worker(void *arg)
+static void run_item(void *user, size_t k)
 {
-    job_t *j = arg;
-    for (;;) {
-        const size_t k = __atomic_fetch_add(&j->next, 1, __ATOMIC_RELAXED);
-        if (k >= j->hi || stop)
-            break;
-        run_one(j, j->first + (long)k, &j->rec[k * REC_LEN], NULL);
-        __atomic_fetch_add(&j->done, 1, __ATOMIC_RELAXED);
-    }
-    return NULL;
+    job_t *j = user;
+    run_one(j, j->first + (long)k, &j->rec[k * REC_LEN], NULL);
+}
+
+/* progress: rank 0 sees its own block; the others progress alike */
+static void tick(void *user, size_t done)
+{
+    job_t *j = user;
+    const double now = (double)time_mono_ns() * 1e-9;
+    if (j->quiet || now - j->last < (j->tty ? 0.5 : 10.0))
+        return;
+    const double frac = (double)done / (double)(j->hi - j->lo), n = (double)j->n_all;
+    fprintf(stderr, "%sauv-mc: %.0f/%.0f runs, %.1f runs/s, %.0f s left%s", j->tty ? "\r" : "",
+            frac * n, n, frac * n / (now - j->t0),
+            frac > 0 ? (now - j->t0) * (1.0 - frac) / frac : 0.0, j->tty ? "   " : "\n");
+    j->last = now;
 }
 
 static void csv_header(FILE *f)
@@ -143,6 +151,16 @@ static void jstat(FILE *f, const char *name, const mc_stats_t *s, const job_t *j
             s->argmax < 0 ? -1 : run_of(j, (size_t)s->argmax), s->n, s->n_nan, last ? "" : ",");
 }
 
+/* runs that passed, and runs that did not complete */
+static void count_results(const job_t *j, size_t n, size_t *pass, size_t *failed)
+{
+    *pass = *failed = 0;
+    for (size_t i = 0; i < n; i++) {
+        *pass += j->rec[i * REC_LEN + REC_PASS] != 0.0;
+        *failed += j->rec[i * REC_LEN + REC_OK] == 0.0;
+    }
+}
+
 /* summary.json, summary.md, worst.csv and the plots */
 static int write_outputs(const char *dir, const job_t *j, size_t n, const char *cname,
                          const char *sname, double wall, int ranks, long jobs)
@@ -156,11 +174,8 @@ static int write_outputs(const char *dir, const job_t *j, size_t n, const char *
         return -1;
     }
     mc_stats_t st[MC_NMETRIC];
-    size_t pass = 0, failed = 0;
-    for (size_t i = 0; i < n; i++) {
-        pass += j->rec[i * REC_LEN + REC_PASS] != 0.0;
-        failed += j->rec[i * REC_LEN + REC_OK] == 0.0;
-    }
+    size_t pass, failed;
+    count_results(j, n, &pass, &failed);
     for (int k = 0; k < MC_NMETRIC; k++) {
         for (size_t i = 0; i < n; i++)
             col[i] = j->rec[i * REC_LEN + REC_METRIC + k];
@@ -479,8 +494,13 @@ int main(int argc, char **argv)
         base.duration = duration;
     if (runs < 0)
         runs = spec.runs;
-    job_t j = {&vehicle, &set, &sp, &cc, &base, &spec, seed >= 0 ? (uint64_t)seed : spec.seed,
-               0,        0,    0,   0,   0,     NULL,  NULL};
+    job_t j = {.vehicle = &vehicle,
+               .settings = &set,
+               .speed = &sp,
+               .ctrl = &cc,
+               .base = &base,
+               .spec = &spec,
+               .seed = seed >= 0 ? (uint64_t)seed : spec.seed};
 
     if (one >= 0) { /* one run alone: its row, and its CSV if asked */
         double rec[REC_LEN];
@@ -517,7 +537,6 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < n; i++)
         j.rec[i * REC_LEN + REC_OK] = -1.0; /* not run (yet) */
     par_block(n, &j.lo, &j.hi);
-    j.next = j.lo;
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -532,31 +551,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "auv-mc: %s on %s: %zu runs, seed %llu, %d rank%s x %ld job%s\n", cc.name,
                 base.name, n, (unsigned long long)j.seed, par_size(), par_size() > 1 ? "s" : "",
                 jobs, jobs > 1 ? "s" : "");
-    pthread_t th[64];
-    int started = 0;
-    for (long t = 0; t < jobs; t++)
-        if (pthread_create(&th[started], NULL, worker, &j) == 0)
-            started++;
-    if (started == 0)
-        worker(&j);
     const int tty = isatty(2);
-    double last = t0;
-    while (__atomic_load_n(&j.done, __ATOMIC_RELAXED) < j.hi - j.lo && !stop) {
-        const struct timespec ts = {0, 100000000L};
-        nanosleep(&ts, NULL);
-        const double now = (double)time_mono_ns() * 1e-9;
-        if (!quiet && now - last >= (tty ? 0.5 : 10.0)) {
-            /* rank 0 sees its own block; the others progress alike */
-            const double d = (double)__atomic_load_n(&j.done, __ATOMIC_RELAXED);
-            const double frac = d / (double)(j.hi - j.lo);
-            fprintf(stderr, "%sauv-mc: %.0f/%zu runs, %.1f runs/s, %.0f s left%s", tty ? "\r" : "",
-                    frac * (double)n, n, frac * (double)n / (now - t0),
-                    frac > 0 ? (now - t0) * (1.0 - frac) / frac : 0.0, tty ? "   " : "\n");
-            last = now;
-        }
-    }
-    for (int t = 0; t < started; t++)
-        pthread_join(th[t], NULL);
+    j.n_all = n;
+    j.t0 = j.last = t0;
+    j.quiet = quiet;
+    j.tty = tty;
+    par_for(j.lo, j.hi, (int)jobs, run_item, tick, &j, &stop);
     if (par_allgather(j.rec, n, REC_LEN) != 0)
         par_abort(1);
     const double wall = (double)time_mono_ns() * 1e-9 - t0;
@@ -600,11 +600,8 @@ int main(int argc, char **argv)
         }
         if (rc == 0 && write_outputs(outdir, &j, n, cc.name, base.name, wall, par_size(), jobs))
             rc = 1;
-        size_t pass = 0, failed = 0;
-        for (size_t i = 0; i < n; i++) {
-            pass += j.rec[i * REC_LEN + REC_PASS] != 0.0;
-            failed += j.rec[i * REC_LEN + REC_OK] == 0.0;
-        }
+        size_t pass, failed;
+        count_results(&j, n, &pass, &failed);
         if (!quiet || failed > 0)
             fprintf(stderr,
                     "auv-mc: %zu runs in %.1f s (%.1f runs/s), %zu failed, pass rate %.1f %%; "

@@ -98,8 +98,7 @@ awk -v a="$p50" -v b="$b50" 'BEGIN { printf "  ratio at p50: %.2f (goal <= 1.3):
 echo
 echo "== 6. Monte Carlo scaling: 1000 runs of test case 1 (proposed SMC, RK4), auv-mc built with"
 echo "      MPI, one thread per rank: 1 rank (the baseline) against 2 ranks, the same runs"
-if command -v mpirun >/dev/null 2>&1 && env -u MAKEFLAGS -u MFLAGS -u SAN -u B make -s --no-print-directory SAN= MPI=1 \
-    build/mpi/bin/auv-mc >/dev/null 2>&1; then
+if command -v mpirun >/dev/null 2>&1 && [ -x build/mpi/bin/auv-mc ]; then # (make mpi-bins)
     MR="mpirun --oversubscribe"
     [ "$(id -u)" -eq 0 ] && MR="mpirun --allow-run-as-root --oversubscribe"
     mcrun() { # ranks outdir

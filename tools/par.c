@@ -1,5 +1,8 @@
 #include "par.h"
 
+#include <pthread.h>
+#include <time.h>
+
 #include "log.h"
 
 #ifdef AUV_MPI
@@ -122,4 +125,60 @@ void par_block(size_t n, size_t *lo, size_t *hi)
 {
     *lo = n * (size_t)rank_ / (size_t)size_;
     *hi = n * (size_t)(rank_ + 1) / (size_t)size_;
+}
+
+typedef struct {
+    size_t next, hi, done; /* next and done: atomic */
+    int running;           /* atomic: worker threads not finished */
+    par_item_fn item;
+    void *user;
+    volatile const sig_atomic_t *stop;
+} par_loop_t;
+
+static void *par_worker(void *arg)
+{
+    par_loop_t *l = arg;
+    for (;;) {
+        if (l->stop != NULL && *l->stop)
+            break;
+        const size_t i = __atomic_fetch_add(&l->next, 1, __ATOMIC_RELAXED);
+        if (i >= l->hi)
+            break;
+        l->item(l->user, i);
+        __atomic_fetch_add(&l->done, 1, __ATOMIC_RELAXED);
+    }
+    __atomic_fetch_sub(&l->running, 1, __ATOMIC_RELEASE);
+    return NULL;
+}
+
+size_t par_for(size_t lo, size_t hi, int jobs, par_item_fn item, par_tick_fn tick, void *user,
+               volatile const sig_atomic_t *stop)
+{
+    par_loop_t l = {lo, hi, 0, 0, item, user, stop};
+    enum { MAX_THREADS = 64 };
+    pthread_t th[MAX_THREADS];
+    const size_t n = hi > lo ? hi - lo : 0;
+    int want = jobs < 1 ? 1 : jobs > MAX_THREADS ? MAX_THREADS : jobs;
+    if ((size_t)want > n)
+        want = (int)(n > 0 ? n : 1);
+    /* without a tick the calling thread is one of the workers */
+    const int spawn = tick != NULL ? want : want - 1;
+    int started = 0;
+    l.running = spawn;
+    for (int t = 0; t < spawn; t++)
+        if (pthread_create(&th[started], NULL, par_worker, &l) == 0)
+            started++;
+    __atomic_fetch_sub(&l.running, spawn - started, __ATOMIC_RELAXED);
+    if (tick == NULL || started == 0) {
+        __atomic_fetch_add(&l.running, 1, __ATOMIC_RELAXED);
+        par_worker(&l);
+    }
+    while (tick != NULL && __atomic_load_n(&l.running, __ATOMIC_ACQUIRE) > 0) {
+        const struct timespec ts = {0, 100000000L};
+        nanosleep(&ts, NULL);
+        tick(user, __atomic_load_n(&l.done, __ATOMIC_RELAXED));
+    }
+    for (int t = 0; t < started; t++)
+        pthread_join(th[t], NULL);
+    return l.done;
 }

@@ -7,6 +7,7 @@
 #ifndef AUV_PAR_H
 #define AUV_PAR_H
 
+#include <signal.h>
 #include <stddef.h>
 
 /** MPI_Init (MPI build); 0, or a negative error code (logged). */
@@ -30,5 +31,19 @@ int par_allgather(double *buf, size_t n, size_t len);
 
 /** The largest of v over the ranks (to agree on an error). */
 int par_max_int(int v);
+
+/** One item of a parallel loop. */
+typedef void (*par_item_fn)(void *user, size_t i);
+/** Called by the calling thread about every 100 ms while the items run. */
+typedef void (*par_tick_fn)(void *user, size_t done);
+
+/**
+ * Runs item(user, i) for every i in [lo, hi) on `jobs` threads that take the indices in turn.
+ * Without tick the calling thread works too; with it, the calling thread only calls tick.
+ * Once *stop (may be NULL) is non-zero no new item starts; the ones running finish.
+ * @return the number of items done.
+ */
+size_t par_for(size_t lo, size_t hi, int jobs, par_item_fn item, par_tick_fn tick, void *user,
+               volatile const sig_atomic_t *stop);
 
 #endif
