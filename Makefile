@@ -14,8 +14,8 @@ VERSION := $(shell git describe --always --dirty 2>/dev/null || echo 0.1.0)
 
 STD     := -std=c99 -D_POSIX_C_SOURCE=200809L
 WARN    := -Wall -Wextra -Wpedantic -Wformat=2
-INC     := -Icommon -Iplant -Itarget -Itools -I$(B)/lcmgen
-DEFS    := -DAUV_VERSION='"$(VERSION)"' -DAUV_DATADIR='"$(PREFIX)/share/auv-smc"'
+INC     := -Icommon -Iplant -Itarget -Itools -I$(B)/lcmgen -I$(B)/gen
+DEFS    :=
 # make MPI=1: auv-mc and auv-ga spread their runs over MPI ranks (Open MPI's mpicc), in a
 # build of their own
 ifeq ($(MPI),1)
@@ -96,6 +96,19 @@ all: $(BINS) $(TEST_BIN) $(JAR) $(MANS)
 # keep every intermediate (the tools' objects come through a pattern chain): make would
 # delete them after linking, and rebuild them on the next run with that run's flags
 .SECONDARY:
+
+# The version and the install prefix, as C macros for common/paths.c. The file is rewritten
+# only when either changes, so a new commit or `make install PREFIX=/usr` recompiles that one
+# file and relinks, and no binary keeps an earlier build's --version or config path.
+BUILDINFO := $(B)/gen/buildinfo.h
+$(BUILDINFO): FORCE
+	@mkdir -p $(@D)
+	@printf '#define AUV_VERSION "%s"\n#define AUV_DATADIR "%s"\n' \
+	    '$(VERSION)' '$(PREFIX)/share/auv-smc' >$@.tmp
+	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
+.PHONY: FORCE
+FORCE:
+$(B)/obj/common/paths.o: $(BUILDINFO)
 
 $(B)/obj/%.o: %.c | $(LCM_H)
 	@mkdir -p $(dir $@)

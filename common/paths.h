@@ -7,14 +7,10 @@
 
 #include <stddef.h>
 
-#ifndef AUV_DATADIR
-#define AUV_DATADIR "/usr/local/share/auv-smc"
-#endif
-#ifndef AUV_VERSION
-#define AUV_VERSION "0.1.0"
-#endif
-
 /** Path of config file `rel` (e.g. "vehicle/remus100.yaml"), written into buf. */
 const char *paths_config(const char *rel, char *buf, size_t size);
+
+/** The version every binary's --version prints (git describe at build time). */
+const char *auv_version(void);
 
 #endif

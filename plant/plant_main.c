@@ -306,7 +306,7 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         case 'V':
-            printf("auv-plant %s\n", AUV_VERSION);
+            printf("auv-plant %s\n", auv_version());
             return 0;
         default:
             usage(stderr);

@@ -603,7 +603,7 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         case 'V':
-            printf("auv-target %s\n", AUV_VERSION);
+            printf("auv-target %s\n", auv_version());
             return 0;
         default:
             usage(stderr);

@@ -83,7 +83,7 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (c == 'V') {
-            printf("auv-design %s\n", AUV_VERSION);
+            printf("auv-design %s\n", auv_version());
             return 0;
         } else {
             usage(stderr);

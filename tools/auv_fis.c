@@ -56,7 +56,7 @@ int main(int argc, char **argv)
                    "universes as CSV e,de,out (rad or m, rad/s or m/s, rad).\n");
             return 0;
         case 'V':
-            printf("auv-fis %s\n", AUV_VERSION);
+            printf("auv-fis %s\n", auv_version());
             return 0;
         default:
             return 2;

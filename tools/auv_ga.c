@@ -398,7 +398,7 @@ static int ga_main(int argc, char **argv)
             usage(stdout);
             return 0;
         case 'V':
-            printf("auv-ga %s\n", AUV_VERSION);
+            printf("auv-ga %s\n", auv_version());
             return 0;
         default:
             usage(stderr);

@@ -82,7 +82,7 @@ int main(int argc, char **argv)
                    "is not in the log has those fields empty.\n");
             return 0;
         } else if (c == 'V') {
-            printf("auv-log2csv %s\n", AUV_VERSION);
+            printf("auv-log2csv %s\n", auv_version());
             return 0;
         } else {
             return 2;

@@ -448,7 +448,7 @@ int main(int argc, char **argv)
             return 0;
         case 'V':
             if (root)
-                printf("auv-mc %s%s\n", AUV_VERSION, par_mpi() ? " (MPI)" : "");
+                printf("auv-mc %s%s\n", auv_version(), par_mpi() ? " (MPI)" : "");
             par_finalize();
             return 0;
         default:

@@ -179,7 +179,7 @@ int main(int argc, char **argv)
                    "DIR/report.html from the outputs make demo left in DIR\n(default out/demo).\n");
             return 0;
         } else if (c == 'V') {
-            printf("auv-report %s\n", AUV_VERSION);
+            printf("auv-report %s\n", auv_version());
             return 0;
         } else
             return 2;

@@ -258,7 +258,7 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         case 'V':
-            printf("auv-sim %s\n", AUV_VERSION);
+            printf("auv-sim %s\n", auv_version());
             return 0;
         default:
             usage(stderr);

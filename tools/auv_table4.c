@@ -252,7 +252,7 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         case 'V':
-            printf("auv-table4 %s\n", AUV_VERSION);
+            printf("auv-table4 %s\n", auv_version());
             return 0;
         default:
             usage(stderr);

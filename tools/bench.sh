@@ -1,8 +1,10 @@
 #!/bin/sh
 # make bench: speed and timing, each figure beside a baseline measured in the same run.
 #   1. plant integration (bench-plant)    2. one controller step (bench-ctrl)
-#   3. lockstep PIL throughput            4. target loop at 100 Hz and 1 kHz vs cyclictest -m
+#   3. lockstep PIL throughput
+#   4. target loop at 100 Hz and 1 kHz vs cyclictest -m, and its compute time per controller
 #   5. round trip state -> command vs a bare LCM ping-pong of the same message sizes
+#   6. Monte Carlo scaling over MPI ranks
 # Everything that uses LCM runs in a private network namespace with only loopback.
 set -eu
 BIN=${1:-build/bin}
@@ -72,6 +74,22 @@ for hz in 100 1000; do
     awk -v a="$t50" -v b="$c50" -v c="$t99" -v d="$c99" 'BEGIN {
         printf "         goal p50 <= cyclictest p50 + 20 us: %s; p99 <= 1.5 x cyclictest p99 + 50 us: %s\n",
             (a <= b + 20) ? "met" : "NOT met", (c <= 1.5 * d + 50) ? "met" : "NOT met" }'
+done
+
+# the same loop (100 Hz, wall clock, SCHED_FIFO) with each of the four controllers: what one
+# cycle of auv-target costs with each, LCM drain and publish included
+CSECS=${BENCH_CTRL_SECONDS:-10}
+echo "  compute per cycle in the loop, each controller at 100 Hz for $CSECS s:"
+for c in pid fpdc smc smc-ga; do
+    "$BIN/auv-pil" --controller "config/controller/$c.yaml" \
+        --scenario config/scenario/test-case-1.yaml --duration "$CSECS" --no-log \
+        --out "$OUT/rt-ctrl-$c" --target-args "--priority $PRIO" 2>"$OUT/rt-ctrl-$c.err" ||
+        { echo "  auv-pil with $c failed:"; tail -3 "$OUT/rt-ctrl-$c.err"; exit 1; }
+    f="$OUT/rt-ctrl-$c/target-stats.json"
+    printf "    %-7s compute p50 %s p99 %s max %s us; %s cycles, %s overruns\n" "$c" \
+        "$(jget "$f" compute_us p50)" "$(jget "$f" compute_us p99)" "$(jget "$f" compute_us max)" \
+        "$(grep -o '"cycles": [0-9]*' "$f" | awk '{print $2}')" \
+        "$(grep -o '"overruns": [0-9]*' "$f" | awk '{print $2}')"
 done
 
 echo
