@@ -45,7 +45,7 @@ COMMON_SRC := common/log.c common/rng.c common/cfg.c common/paths.c common/timeu
 MODEL_SRC  := plant/model.c plant/vehicle_cfg.c plant/plant_cfg.c plant/actuator.c \
               plant/disturbance.c plant/noise.c
 # the integrated plant: CVODE
-PLANT_SRC  := plant/integrator.c plant/plant.c
+PLANT_SRC  := plant/integrator.c plant/plant.c plant/phase.c
 # controllers, their design, the reference generator: no CVODE, no LCM, no clock
 CTRL_SRC   := target/ctrl.c target/ctrl_cfg.c target/ctrl_pid.c target/ctrl_fpdc.c \
               target/ctrl_smc.c target/design.c target/reference.c
@@ -66,7 +66,7 @@ TEST_SRC   := tests/run_tests.c tests/test_cfg.c tests/test_model.c tests/test_i
               tests/test_disturbance.c tests/test_plant.c tests/test_rng.c tests/test_smc.c \
               tests/test_fpdc.c tests/test_pid.c tests/test_reference.c tests/test_closedloop.c \
               tests/test_link.c tests/test_ga.c tests/test_rtcheck.c \
-              tests/test_mc.c
+              tests/test_mc.c tests/test_phase.c
 
 obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
 

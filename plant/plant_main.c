@@ -5,7 +5,8 @@
  * (AUV_STATE) each sample period; applies the fin command that comes back (AUV_FIN_CMD).
  * --lockstep: publish state k, wait for the command answering k, integrate, repeat (as fast as
  * both processes go, deterministic). Otherwise paced by the wall clock, the latest command held
- * (ZOH), late and missing commands counted. Writes the run as CSV (the columns of auv-sim) and
+ * (ZOH), late and missing commands counted, the ticks phase-locked to the target's loop
+ * (phase.h). Writes the run as CSV (the columns of auv-sim) and
  * its metrics, and ends the run on AUV_RUN.
  */
 #include <errno.h>
@@ -33,6 +34,7 @@
 #include "plant.h"
 #include "reference.h"
 #include "seal.h"
+#include "phase.h"
 #include "timeutil.h"
 #include "vehicle_cfg.h"
 
@@ -51,6 +53,9 @@ static struct {
     auv_reference_t ref; /* newest reference of our run */
     int have_ref;
     uint64_t cmds, refs, foreign, decode_errors;
+    int phase_on;         /* real time: lock the ticks to the target's loop (phase.h) */
+    phase_lock_t phase;   /* the lock's state and its histogram */
+    int64_t answered_seq; /* newest state seq whose first answer was timed, -1 none */
 } g;
 
 static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *u)
@@ -67,6 +72,14 @@ static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *u)
     if (m.run_id != g.run_id) {
         g.foreign++;
         return;
+    }
+    if (g.phase_on && m.state_seq > g.answered_seq && m.state_utime > 0) {
+        /* the first answer to a state: its round trip on this process's clock alone (LCM's
+         * receive time, and the state's stamp that we wrote) */
+        const double rtt = (double)(rb->recv_utime - m.state_utime) * 1e-6;
+        if (rtt >= 0.0 && rtt < 1.0)
+            phase_answer(&g.phase, rtt);
+        g.answered_seq = m.state_seq;
     }
     if (!g.have_cmd || m.state_seq >= g.cmd.state_seq)
         g.cmd = m;
@@ -196,6 +209,10 @@ static void usage(FILE *f)
           "  --metrics FILE.json the run's metrics (as auv-sim --metrics)\n"
           "  --label NAME        controller name in the metrics (default pil)\n"
           "  --neutral-after S   real time: no command for S s -> fins neutral (default 0.5)\n"
+          "  --no-phase-lock     real time: tick on the plant's own phase; by default the\n"
+          "                      plant moves its ticks (at most 2 % of a period each) until\n"
+          "                      the target's answers arrive half a period after their\n"
+          "                      state, so that no state meets the target's wake-up\n"
           "  --fault-nan-rhs T   fault injection (tests): a NaN thrust from simulation time T s;\n"
           "                      the integration must stop and be reported, no NaN published\n"
           "  --set DOC.KEY=VALUE override a config value (vehicle, plant, scenario, disturbance)\n"
@@ -225,6 +242,7 @@ int main(int argc, char **argv)
                                          {"label", required_argument, NULL, 'b'},
                                          {"neutral-after", required_argument, NULL, 'N'},
                                          {"fault-nan-rhs", required_argument, NULL, 'F'},
+                                         {"no-phase-lock", no_argument, NULL, 'P'},
                                          {"help", no_argument, NULL, 'h'},
                                          {"version", no_argument, NULL, 'V'},
                                          {NULL, 0, NULL, 0}};
@@ -237,6 +255,8 @@ int main(int argc, char **argv)
     int fault_nan = 0;
     cfg_error_t err;
     g.run_id = 1;
+    g.phase_on = 1;
+    g.answered_seq = -1;
 
     log_set_program("auv-plant");
     while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
@@ -301,6 +321,9 @@ int main(int argc, char **argv)
             break;
         case 'q':
             quiet = 1;
+            break;
+        case 'P':
+            g.phase_on = 0;
             break;
         case 'h':
             usage(stdout);
@@ -378,6 +401,9 @@ int main(int argc, char **argv)
 
     const double dt = set.sample_period;
     const long n = (long)llround(scn.duration / dt);
+    phase_init(&g.phase, dt);
+    if (lockstep)
+        g.phase_on = 0; /* lockstep has no phase: each state waits for its answer */
     cl_trace_t tr = {malloc((size_t)(n + 1) * sizeof(cl_sample_t)), 0};
     if (tr.s == NULL) {
         log_error("out of memory for %ld samples", n + 1);
@@ -428,6 +454,7 @@ int main(int argc, char **argv)
             held = (fin_cmd_t){g.cmd.rudder, g.cmd.elevator, g.cmd.thrust};
         } else {
             /* wall-clock pacing: sleep to the sample's deadline, take the newest command */
+            const int64_t tick_ns = next; /* the neutral timer runs on the ticks' deadlines */
             struct timespec ts = {(time_t)(next / 1000000000), (long)(next % 1000000000)};
             while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR && !g_stop) {
             }
@@ -438,6 +465,8 @@ int main(int argc, char **argv)
                     break;
                 lcm_handle(lcm);
             }
+            if (g.phase_on) /* the answers just handled move the next tick */
+                next += llround(phase_shift(&g.phase) * 1e9);
             if (k > 0) {
                 if (!g.have_cmd)
                     missing++;
@@ -446,10 +475,10 @@ int main(int argc, char **argv)
             }
             if (g.have_cmd && g.cmds != cmds_seen) {
                 cmds_seen = g.cmds;
-                last_cmd_ns = time_mono_ns();
+                last_cmd_ns = tick_ns;
                 was_neutral = 0;
                 held = (fin_cmd_t){g.cmd.rudder, g.cmd.elevator, g.cmd.thrust};
-            } else if (last_cmd_ns != 0 && time_mono_ns() - last_cmd_ns > neutral_ns) {
+            } else if (last_cmd_ns != 0 && tick_ns - last_cmd_ns >= neutral_ns) {
                 held = neutral; /* the target is silent: fins to neutral */
                 if (!was_neutral)
                     neutral_events++;
@@ -520,6 +549,11 @@ int main(int argc, char **argv)
                  (unsigned long long)late, (unsigned long long)missing,
                  (unsigned long long)g.foreign, (unsigned long long)g.decode_errors,
                  (unsigned long long)neutral_events);
+    if (!quiet && g.phase_on && g.phase.answers > 0)
+        log_info("phase lock: answers arrived %.2f ms into the period at p50 (p1 %.2f, p99 "
+                 "%.2f ms), aimed at %.2f ms",
+                 phase_offset_pct(&g.phase, 50) * 1e3, phase_offset_pct(&g.phase, 1) * 1e3,
+                 phase_offset_pct(&g.phase, 99) * 1e3, 0.5 * dt * 1e3);
     free(tr.s);
     lcm_destroy(lcm);
     plant_free(&plant);

@@ -238,12 +238,16 @@ static void loop_periodic(int fd, int realtime, int locked, double max_s)
         if (rc == EINTR)
             continue; /* a signal: look at the flags */
         const int64_t wake = time_mono_ns();
-        rt_hist_add(&g.wake, wake - g.sched.next_ns);
+        /* the safety timers run on the cycle's deadline, not on its wake-up: a state missing
+         * for 50 periods is then 500 ms old exactly, and wake-up jitter cannot add a period
+         * to the time to neutral */
+        const int64_t tick = g.sched.next_ns;
+        rt_hist_add(&g.wake, wake - tick);
         drain(fd);
         auv_state_t s;
         const int took = mailbox_take(&g.mb, &s);
         if (took) {
-            safety_state(&g.safe, wake);
+            safety_state(&g.safe, tick);
             if (g.mb.restarted) { /* a new plant: no fin jump, and re-arm in simulation */
                 g.restarts++;
                 if (g.restart_seen_ns > 0) {
@@ -265,7 +269,7 @@ static void loop_periodic(int fd, int realtime, int locked, double max_s)
             g.rearm_request = 0;
         }
         const int was_neutral = g.safe.neutral;
-        if (safety_tick(&g.safe, wake, g.sched.overruns) && !took) {
+        if (safety_tick(&g.safe, tick, g.sched.overruns) && !took) {
             if (!was_neutral)
                 ctrl_reset(&g.ctrl); /* a bumpless restart when states come back */
             publish_neutral();

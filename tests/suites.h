@@ -23,5 +23,6 @@ Suite *link_suite(void);
 Suite *ga_suite(void);
 Suite *rtcheck_suite(void);
 Suite *mc_suite(void);
+Suite *phase_suite(void);
 
 #endif

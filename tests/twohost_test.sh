@@ -120,21 +120,26 @@ realtime() { # label, target url, delay-ms (0: none)
     echo "twohost: $lbl: plant $(grep -o 'paced: .*' "$T/$lbl-plant.err")"
     echo "twohost: $lbl: round trip over the link (host's log): $n commands, p50 $p50 ms, p99 $p99 ms, max $mx ms"
     [ -n "$rp" ] && echo "twohost: $lbl: relay $(tr '\n' ' ' <"$T/$lbl-relay.txt")"
-    # every state reached the target, none lost. Two free-running 100 Hz clocks (plant and
-    # target) drift in phase: where a state arrives right at the target's wake-up, jitter
-    # puts two states in one cycle (one superseded) and none in the next (a stale cycle,
-    # no command), so the share of samples answered varies from run to run (measured here:
-    # 73 % to 100 %); the bound is for a working link, not for an aligned phase.
+    # every state reached the target, none lost. Two free-running 100 Hz clocks would put a
+    # state right at the target's wake-up in some runs (two states in one cycle, one
+    # superseded, none in the next: a stale cycle; 73 % to 100 % of the samples answered
+    # before the plant locked its phase, plant/phase.h): with the lock, nearly all are.
     recv=$(num "$T/$lbl-target.json" states_received)
     [ "${recv:-0}" -ge $((samples - 10)) ] && [ "$(num "$T/$lbl-target.json" states_lost)" = 0 ] &&
         ok || bad "$lbl: the target received ${recv:-0} of $samples states"
     [ "${cycles:-0}" -ge $((SECS * 100 - 50)) ] && ok || bad "$lbl: target ran ${cycles:-0} cycles"
-    [ "$n" -ge $((samples * 60 / 100)) ] && ok || bad "$lbl: $n of $samples commands in the host's log"
+    [ "$n" -ge $((samples * 97 / 100)) ] && ok || bad "$lbl: $n of $samples commands in the host's log"
+    # (stale cycles also count the target's cycles before the plant starts and after it ends;
+    # a superseded state is the phase's own failure: measured 727 of 3001 behind the 20 ms
+    # link before the lock, 39 with it)
+    su=$(num "$T/$lbl-target.json" states_superseded)
+    [ "${su:-9999}" -le $((samples * 2 / 100)) ] && ok || bad "$lbl: ${su:-?} of $samples states superseded"
     echo "twohost: $lbl: target received $recv states ($(num "$T/$lbl-target.json" states_superseded) superseded), $(num "$T/$lbl-target.json" stale_cycles) stale cycles"
-    # the round trip is the link's: at least twice the one-way delay, and not much more
-    # than that plus one period (the target's loop is not phase-locked to the plant's)
-    awk -v p="$p50" -v d="$d" 'BEGIN { exit !(p >= 2 * d && p <= 2 * d + 12) }' && ok ||
-        bad "$lbl: round trip p50 $p50 ms with a one-way delay of $d ms"
+    # the round trip: twice the one-way delay, plus the wait for the target's wake-up, which
+    # the plant's phase lock holds at half a period modulo the period (5 ms at 100 Hz)
+    awk -v p="$p50" -v d="$d" 'BEGIN { r = (p - 2 * d) % 10; exit !(p >= 2 * d && r >= 3.5 && r <= 6.5) }' &&
+        ok || bad "$lbl: round trip p50 $p50 ms with a one-way delay of $d ms (want 2 x $d + 5 mod 10)"
+    grep -q "phase lock: answers arrived" "$T/$lbl-plant.err" && ok || bad "$lbl: the plant did not report its phase lock"
     # and the vehicle is controlled: at the end the heading is within 5 deg of the reference
     e=$(tail -1 "$T/$lbl-plant.csv" | awk -F, '{ e = ($7 - $23) * 57.29578; print e < 0 ? -e : e }')
     awk -v e="$e" 'BEGIN { exit !(e < 5) }' && ok || bad "$lbl: heading error $e deg at the end"

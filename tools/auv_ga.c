@@ -255,8 +255,9 @@ static void run_progress(void *user, const ga_gen_t *g)
     const int plane = r->e->plane;
     const double k = plane == 0 ? 180.0 / 3.14159265358979323846 : 1.0;
     const double el = (double)time_mono_ns() * 1e-9 - p->t0;
-    const double left =
-        g->generation > 0 ? el / g->generation * (p->generations - g->generation) : NAN;
+    /* generations 0..g are done; a later one simulates at most as many new chromosomes as
+     * the initial population did, so their mean cost bounds what is left */
+    const double left = el / (g->generation + 1) * (p->generations - g->generation);
     if (p->history != NULL)
         fprintf(p->history, "%s,%d,%.9g,%.9g,%.9g,%.9g\n", p->plane, g->generation, g->best,
                 g->mean, g->x[0], g->x[1]);
@@ -266,7 +267,7 @@ static void run_progress(void *user, const ga_gen_t *g)
                 "%ld simulations, %.1f s, at most %.0f s left\n",
                 p->plane, g->generation, p->generations, g->best, g->x[0] * k,
                 plane == 0 ? "deg/s" : "m/s", g->x[1] * k, plane == 0 ? "deg" : "m", g->mean,
-                g->evaluations, el, isfinite(left) ? left : 0.0);
+                g->evaluations, el, left);
 }
 
 static void usage(FILE *f)

@@ -492,9 +492,12 @@ int main(int argc, char **argv)
              "SMC: %.0f cycles, %.0f overruns, %.0f stale cycles. Wake-up latency p50 %.0f, p99 "
              "%.0f, max %.0f us; compute p50 %.0f, p99 %.0f, max %.0f us; page faults in the "
              "loop: %.0f minor, %.0f major. Round trip state -> command (LCM log time stamps): "
-             "p50 %.0f, p99 %.0f, max %.0f us; the plant and the target tick on their own clocks, "
-             "so a state waits for the target's next period and the round trip shows that phase "
-             "(up to one period) more than the transport.",
+             "p50 %.0f, p99 %.0f, max %.0f us. The plant and the target tick on their own "
+             "clocks, and the plant holds each command over its next sample, so the plant moves "
+             "its ticks until the answers arrive half a period after their state (auv-plant "
+             "--no-phase-lock turns this off): the round trip is that half period by design, "
+             "with half a period of margin against a stale cycle on either side; the transport "
+             "alone is measured by make bench.",
              json_num(sp, NULL, "realtime") == 1 ? "SCHED_FIFO" : "SCHED_FIFO (refused here)", cyc,
              ovr, json_num(sp, NULL, "stale_cycles"), json_num(sp, "wake_latency_us", "p50"),
              json_num(sp, "wake_latency_us", "p99"), json_num(sp, "wake_latency_us", "max"),
