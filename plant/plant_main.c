@@ -6,8 +6,8 @@
  * --lockstep: publish state k, wait for the command answering k, integrate, repeat (as fast as
  * both processes go, deterministic). Otherwise paced by the wall clock, the latest command held
  * (ZOH), late and missing commands counted, the ticks phase-locked to the target's loop
- * (phase.h). Writes the run as CSV (the columns of auv-sim) and
- * its metrics, and ends the run on AUV_RUN.
+ * (phase.h). Writes the run as CSV (the columns of auv-sim) and its metrics, and ends the
+ * run on AUV_RUN.
  */
 #include <errno.h>
 #include <getopt.h>
@@ -31,10 +31,10 @@
 #include "log.h"
 #include "metrics.h"
 #include "paths.h"
+#include "phase.h"
 #include "plant.h"
 #include "reference.h"
 #include "seal.h"
-#include "phase.h"
 #include "timeutil.h"
 #include "vehicle_cfg.h"
 
