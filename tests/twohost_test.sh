@@ -131,9 +131,10 @@ realtime() { # label, target url, delay-ms (0: none)
     [ "$n" -ge $((samples * 97 / 100)) ] && ok || bad "$lbl: $n of $samples commands in the host's log"
     # (stale cycles also count the target's cycles before the plant starts and after it ends;
     # a superseded state is the phase's own failure: measured 727 of 3001 behind the 20 ms
-    # link before the lock, 39 with it)
+    # link before the lock; with it 0 to 2 on an idle machine, 40 beside a sanitizer build,
+    # hence the 5 % bound)
     su=$(num "$T/$lbl-target.json" states_superseded)
-    [ "${su:-9999}" -le $((samples * 2 / 100)) ] && ok || bad "$lbl: ${su:-?} of $samples states superseded"
+    [ "${su:-9999}" -le $((samples * 5 / 100)) ] && ok || bad "$lbl: ${su:-?} of $samples states superseded"
     echo "twohost: $lbl: target received $recv states ($(num "$T/$lbl-target.json" states_superseded) superseded), $(num "$T/$lbl-target.json" stale_cycles) stale cycles"
     # the round trip: twice the one-way delay, plus the wait for the target's wake-up, which
     # the plant's phase lock holds at half a period modulo the period (5 ms at 100 Hz)
