@@ -12,6 +12,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <lcm/lcm.h>
+#include <limits.h>
 #include <math.h>
 #include <poll.h>
 #include <signal.h>
@@ -253,6 +254,7 @@ int main(int argc, char **argv)
     int lockstep = 0, quiet = 0, c;
     double timeout = 10.0, neutral_after = 0.5, lcm_wait = 30.0, fault_nan_t = 0.0;
     int fault_nan = 0;
+    long long v = 0; /* a whole-number option (opt_whole) */
     cfg_error_t err;
     g.run_id = 1;
     g.phase_on = 1;
@@ -260,7 +262,6 @@ int main(int argc, char **argv)
 
     log_set_program("auv-plant");
     while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (c) {
         case 'S':
             sfile = optarg;
@@ -279,11 +280,9 @@ int main(int argc, char **argv)
                 return 2;
             break;
         case 'r':
-            g.run_id = strtoll(optarg, &end, 10);
-            if (*end != '\0' || g.run_id <= 0) {
-                log_error("--run-id: expected a whole number > 0, got '%s'", optarg);
+            if (opt_whole("run-id", optarg, 1, LLONG_MAX, &v) != 0)
                 return 2;
-            }
+            g.run_id = v;
             break;
         case 'L':
             lockstep = 1;

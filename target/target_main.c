@@ -11,6 +11,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <lcm/lcm.h>
+#include <limits.h>
 #include <math.h>
 #include <poll.h>
 #include <signal.h>
@@ -489,11 +490,11 @@ int main(int argc, char **argv)
     rt_opts_t ro = {80, -1, 0, 256 * 1024};
     int check_rt = 0;
     double max_latency_us = 1000.0;
+    long long v = 0; /* a whole-number option (opt_whole) */
     cfg_error_t err;
 
     log_set_program("auv-target");
     while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (c) {
         case 'c':
             cfile = optarg;
@@ -518,28 +519,22 @@ int main(int argc, char **argv)
                 return 2;
             break;
         case 'r':
-            g.run_id = strtoll(optarg, &end, 10);
-            if (*end != '\0' || g.run_id < 0) {
-                log_error("--run-id: expected a whole number >= 0, got '%s'", optarg);
+            if (opt_whole("run-id", optarg, 0, LLONG_MAX, &v) != 0)
                 return 2;
-            }
+            g.run_id = v;
             break;
         case 'L':
             lockstep = 1;
             break;
         case 'P':
-            ro.priority = (int)strtol(optarg, &end, 10);
-            if (*end != '\0' || ro.priority < 1 || ro.priority > 99) {
-                log_error("--priority: expected 1..99, got '%s'", optarg);
+            if (opt_whole("priority", optarg, 1, 99, &v) != 0)
                 return 2;
-            }
+            ro.priority = (int)v;
             break;
         case 'C':
-            ro.cpu = (int)strtol(optarg, &end, 10);
-            if (*end != '\0' || ro.cpu < 0 || ro.cpu > 1023) {
-                log_error("--cpu: expected a CPU number, got '%s'", optarg);
+            if (opt_whole("cpu", optarg, 0, 1023, &v) != 0)
                 return 2;
-            }
+            ro.cpu = (int)v;
             break;
         case 'R':
             ro.require_rt = 1;
@@ -572,19 +567,13 @@ int main(int argc, char **argv)
             check_rt = 1;
             break;
         case 'M':
-            max_latency_us = strtod(optarg, &end);
-            if (*end != '\0' || end == optarg || !(max_latency_us > 0.0) ||
-                !isfinite(max_latency_us)) {
-                log_error("--max-latency: expected microseconds > 0, got '%s'", optarg);
+            if (opt_number("max-latency", optarg, 0, "microseconds", &max_latency_us) != 0)
                 return 2;
-            }
             break;
         case 'O':
-            overrun_limit = strtoul(optarg, &end, 10);
-            if (*end != '\0' || optarg[0] == '-') {
-                log_error("--overrun-limit: expected a whole number >= 0, got '%s'", optarg);
+            if (opt_whole("overrun-limit", optarg, 0, LLONG_MAX, &v) != 0)
                 return 2;
-            }
+            overrun_limit = (unsigned long)v;
             break;
         case 'G':
             if (opt_seconds("grace", optarg, 1, &grace) != 0)

@@ -165,6 +165,23 @@ expect_rc 0 "--check-rt without --require-rt, unfit" "$TGT" --check-rt --duratio
     --max-latency 0.001
 expect_rc 2 "--max-latency bad" "$TGT" --check-rt --max-latency -3
 one_line_err "--max-latency bad" "max-latency: expected microseconds > 0"
+# number options share one parser (common/log.c): an empty value, trailing characters, an
+# overflow and infinity are refused with the option named, never read as 0 or clamped
+expect_rc 2 "--max-latency empty" "$TGT" --check-rt --max-latency ''
+one_line_err "--max-latency empty" "max-latency: expected microseconds > 0, got ''"
+expect_rc 2 "--run-id empty" "$TGT" --run-id ''
+one_line_err "--run-id empty" "run-id: expected a whole number >= 0, got ''"
+expect_rc 2 "--priority 100" "$TGT" --priority 100
+one_line_err "--priority 100" "priority: expected a whole number from 1 to 99, got '100'"
+expect_rc 2 "auv-ga --seed empty" "$BIN/auv-ga" --plane heading --seed ''
+one_line_err "auv-ga --seed empty" "seed: expected a whole number >= 0, got ''"
+expect_rc 2 "auv-mc --seed overflow" "$BIN/auv-mc" --controller config/controller/smc-ga.yaml \
+    --scenario config/scenario/test-case-1.yaml --seed 99999999999999999999
+one_line_err "auv-mc --seed overflow" "seed: expected a whole number >= 0, got '99999999999999999999'"
+expect_rc 2 "auv-table4 --duration inf" "$BIN/auv-table4" --duration inf
+one_line_err "auv-table4 --duration inf" "duration: expected seconds > 0, got 'inf'"
+expect_rc 2 "auv-log2csv --run-id 1x" "$BIN/auv-log2csv" --run-id 1x run.lcmlog
+one_line_err "auv-log2csv --run-id 1x" "run-id: expected a whole number >= 0, got '1x'"
 if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
     # unprivileged: no capabilities, RLIMIT_RTPRIO 0 (prlimit, in case limits.conf allows it)
     expect_rc 1 "--check-rt --require-rt as nobody" setpriv --reuid=65534 --regid=65534 \

@@ -220,7 +220,7 @@ kill -TERM \$tp; wait \$tp
 EOS
 $NS sh "$T/relay.sh"
 rget() { grep "^$1=" "$T/relay.txt" | cut -d= -f2; }
-sget() { grep -o "\"$1\": [0-9]*" "$T/relay-stats.json" | head -1 | awk '{print $2}'; }
+sget() { num "$T/relay-stats.json" "$1"; }
 [ "$(sget duplicate)" = "$(rget duplicated)" ] && ok || bad "relay: $(rget duplicated) duplicated, target counted $(sget duplicate)"
 [ "$(sget reordered)" = "$(rget reordered)" ] && ok || bad "relay: $(rget reordered) reordered, target counted $(sget reordered)"
 [ "$(sget stale)" = "$(rget delayed)" ] && ok || bad "relay: $(rget delayed) delayed 1.5 s, target counted $(sget stale) stale"

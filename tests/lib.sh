@@ -6,3 +6,13 @@ pass=0
 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+# the first number under KEY in a JSON file: num FILE KEY
+num() { grep -o "\"$2\": [-0-9.e+]*" "$1" | head -1 | awk '{print $2}'; }
+# the metrics two runs share, compared as written (bit for bit): same_metrics A.json B.json WHAT
+same_metrics() {
+    for k in J_horizontal J_vertical iae; do
+        a=$(grep -o "\"$k\": [-0-9.e+]*" "$1" | head -1)
+        b=$(grep -o "\"$k\": [-0-9.e+]*" "$2" | head -1)
+        [ -n "$a" ] && [ "$a" = "$b" ] && ok || bad "$3: metrics $k: '$a' against '$b'"
+    done
+}

@@ -34,7 +34,6 @@ EOS
 for pct in 0 10 30; do
     $NS sh "$T/loss.sh" $pct
 done
-num() { grep -o "\"$2\": [0-9.e+-]*" "$1" | head -1 | awk '{print $2}'; }
 for pct in 0 10 30; do
     f=$T/loss-$pct.json
     lost=$(num "$f" states_lost)

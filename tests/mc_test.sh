@@ -127,6 +127,17 @@ if [ -x $MB/auv-mc ] && [ -x $MB/auv-ga ] && command -v mpirun >/dev/null 2>&1; 
     # shellcheck disable=SC2086
     "$gab" $G --plane depth --out "$T/gr0.yaml" 2>/dev/null
     cmp -s "$T/gr1.yaml" "$T/gr0.yaml" && bad "the robust fitness changed nothing" || ok
+    # a bad argument or config is the same on every rank: one message, from rank 0, exit 2
+    $RUN $MB/auv-mc --controller config/controller/smc-ga.yaml \
+        --scenario config/scenario/test-case-1.yaml --duration x >"$T/mpi-bad.out" 2>&1
+    rc=$?
+    n=$(grep -c "error" "$T/mpi-bad.out")
+    [ "$rc" -ne 0 ] && [ "$n" -eq 1 ] && ok || bad "2 ranks, bad --duration: exit $rc, $n error lines"
+    $RUN $MB/auv-mc --controller config/controller/smc-ga.yaml \
+        --scenario config/scenario/test-case-1.yaml --set controller.bogus=1 >"$T/mpi-bad.out" 2>&1
+    rc=$?
+    n=$(grep -c "error" "$T/mpi-bad.out")
+    [ "$rc" -ne 0 ] && [ "$n" -eq 1 ] && ok || bad "2 ranks, bad --set: exit $rc, $n error lines"
     # the Slurm batch script, with mpirun standing in for srun
     SRUN="$RUN" AUV_MC=$MB/auv-mc AUV_MC_ARGS="$Q" sh tools/slurm/auv-mc.sbatch $C $S 40 "$T/sl" \
         >"$T/sl.out" 2>&1 && ok || bad "auv-mc.sbatch: $(tail -5 "$T/sl.out")"

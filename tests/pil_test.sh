@@ -31,11 +31,7 @@ for c in smc pid; do
     [ "$1" -eq 3001 ] && [ "$2" -eq 0 ] && awk "BEGIN{exit !($3 <= 1e-9)}" && ok ||
         bad "$c: lockstep PIL vs offline: rows $1, header mismatches $2, max difference $3"
     # the same metrics (J, overshoot, ...) from both
-    for k in J_horizontal J_vertical iae; do
-        a=$(grep -o "\"$k\": [-0-9.e+]*" "$T/off-$c.json" | head -1)
-        b=$(grep -o "\"$k\": [-0-9.e+]*" "$T/pil-$c/metrics.json" | head -1)
-        [ -n "$a" ] && [ "$a" = "$b" ] && ok || bad "$c: metrics $k: offline '$a', PIL '$b'"
-    done
+    same_metrics "$T/off-$c.json" "$T/pil-$c/metrics.json" "$c: offline against PIL"
     grep -q '"cycles": 3001' "$T/pil-$c/target-stats.json" && ok || bad "$c: target stats cycles"
     # the log converter: one row per state, with the command the plant applied (joined on t:
     # lcm-logger may drop a message where it cannot get the CPU, which is counted; a state

@@ -64,17 +64,12 @@ wait $tp && ok || bad "two-host lockstep target: $(tail -3 "$T/ls-target.err")"
 rows=$(($(wc -l <"$T/ls-plant.csv") - 1))
 cmp -s "$T/ls-plant.csv" "$T/single/plant.csv" && ok ||
     bad "two-host lockstep CSV differs from the single-host run ($rows rows)"
-for k in J_horizontal J_vertical iae; do
-    a=$(grep -o "\"$k\": [-0-9.e+]*" "$T/single/metrics.json" | head -1)
-    b=$(grep -o "\"$k\": [-0-9.e+]*" "$T/ls-metrics.json" | head -1)
-    [ -n "$a" ] && [ "$a" = "$b" ] && ok || bad "metrics $k: single-host '$a', two hosts '$b'"
-done
+same_metrics "$T/single/metrics.json" "$T/ls-metrics.json" "single host against two hosts"
 echo "twohost: lockstep: $rows samples of test case 1, CSV identical to the single-host run: $(cmp -s "$T/ls-plant.csv" "$T/single/plant.csv" && echo yes || echo NO)"
 echo "twohost: lockstep: $(grep -o '"J_horizontal": [-0-9.e+]*' "$T/ls-metrics.json" | head -1), $(grep -o '"J_vertical": [-0-9.e+]*' "$T/ls-metrics.json" | head -1)"
 
 # --- 2. and 3. real time, with lcm-logger on the host (as on a real host PC)
 stat() { grep -o "\"$2\": {[^}]*}" "$1" | head -1; }
-num() { grep -o "\"$2\": [-0-9.e+]*" "$1" | head -1 | awk '{print $2}'; }
 realtime() { # label, target url, delay-ms (0: none)
     lbl=$1
     turl=$2

@@ -24,11 +24,11 @@ int main(int argc, char **argv)
     static cfg_overrides_t ovr;
     const char *cfile = NULL, *which = NULL;
     long grid = 21;
+    long long v = 0; /* a whole-number option (opt_whole) */
     cfg_error_t err;
     int c;
     log_set_program("auv-fis");
     while ((c = getopt_long(argc, argv, "hV", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (c) {
         case 'c':
             cfile = optarg;
@@ -37,11 +37,9 @@ int main(int argc, char **argv)
             which = optarg;
             break;
         case 'g':
-            grid = strtol(optarg, &end, 10);
-            if (*end != '\0' || grid < 2 || grid > 1001) {
-                log_error("--grid: expected a whole number from 2 to 1001, got '%s'", optarg);
+            if (opt_whole("grid", optarg, 2, 1001, &v) != 0)
                 return 2;
-            }
+            grid = (long)v;
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {

@@ -7,6 +7,7 @@
  */
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -328,13 +329,13 @@ static int ga_main(int argc, char **argv)
     const char *hist = NULL, *name = "proposed SMC";
     char gb[512], cb[512], vb[512], pb[512], spb[512];
     long seed = -1, jobs = sysconf(_SC_NPROCESSORS_ONLN), grid = 0;
+    long long v = 0; /* a whole-number option (opt_whole) */
     int jobs_given = 0;
     int evaluate = 0, quiet = 0, c;
     double duration = 0.0;
     cfg_error_t err;
     log_set_program("auv-ga");
     while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (c) {
         case 'P':
             plane = optarg;
@@ -349,19 +350,15 @@ static int ga_main(int argc, char **argv)
             sfile = optarg;
             break;
         case 'z':
-            seed = strtol(optarg, &end, 10);
-            if (*end != '\0' || seed < 0) {
-                log_error("--seed: expected a whole number >= 0, got '%s'", optarg);
+            if (opt_whole("seed", optarg, 0, LLONG_MAX, &v) != 0)
                 return 2;
-            }
+            seed = v;
             break;
         case 'j':
-            jobs = strtol(optarg, &end, 10);
-            jobs_given = 1;
-            if (*end != '\0' || jobs < 1 || jobs > 64) {
-                log_error("--jobs: expected 1..64, got '%s'", optarg);
+            if (opt_whole("jobs", optarg, 1, 64, &v) != 0)
                 return 2;
-            }
+            jobs = (long)v;
+            jobs_given = 1;
             break;
         case 'o':
             out = optarg;
@@ -376,11 +373,9 @@ static int ga_main(int argc, char **argv)
             evaluate = 1;
             break;
         case 'G':
-            grid = strtol(optarg, &end, 10);
-            if (*end != '\0' || grid < 2 || grid > 256) {
-                log_error("--grid: expected 2..256, got '%s'", optarg);
+            if (opt_whole("grid", optarg, 2, 256, &v) != 0)
                 return 2;
-            }
+            grid = (long)v;
             break;
         case 'd':
             if (opt_seconds("duration", optarg, 0, &duration) != 0)

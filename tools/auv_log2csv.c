@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <lcm/eventlog.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -64,13 +65,9 @@ int main(int argc, char **argv)
     int c;
     log_set_program("auv-log2csv");
     while ((c = getopt_long(argc, argv, "hV", opts, NULL)) != -1) {
-        char *end = NULL;
         if (c == 'r') {
-            run = strtoll(optarg, &end, 10);
-            if (*end != '\0') {
-                log_error("--run-id: expected a whole number, got '%s'", optarg);
+            if (opt_whole("run-id", optarg, 0, LLONG_MAX, &run) != 0)
                 return 2;
-            }
         } else if (c == 'o') {
             out_file = optarg;
         } else if (c == 'h') {

@@ -8,6 +8,7 @@
  */
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -362,6 +363,7 @@ int main(int argc, char **argv)
     const char *spfile = NULL, *outdir = "out/mc", *csvfile = NULL, *integ = NULL;
     long runs = -1, jobs = -1, one = -1;
     long long seed = -1;
+    long long v = 0; /* a whole-number option (opt_whole) */
     double duration = 0.0;
     int quiet = 0, c;
     cfg_error_t err;
@@ -369,15 +371,21 @@ int main(int argc, char **argv)
     const int root = par_rank() == 0;
     if (!root)
         quiet = 1;
-#define BAD(...)                                                                                   \
+    /* arguments and configs are the same on every rank: rank 0 alone reports their errors */
+    const log_level_t level = log_get_level();
+    if (!root)
+        log_set_level(LOG_QUIET);
+#define QUIT2()                                                                                    \
     do {                                                                                           \
-        if (root)                                                                                  \
-            log_error(__VA_ARGS__);                                                                \
         par_finalize();                                                                            \
         return 2;                                                                                  \
     } while (0)
+#define BAD(...)                                                                                   \
+    do {                                                                                           \
+        log_error(__VA_ARGS__);                                                                    \
+        QUIT2();                                                                                   \
+    } while (0)
     while ((c = getopt_long(argc, argv, "qhV", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (c) {
         case 'c':
             cfile = optarg;
@@ -389,27 +397,26 @@ int main(int argc, char **argv)
             yfile = optarg;
             break;
         case 'n':
-            runs = strtol(optarg, &end, 10);
-            if (*end != '\0' || runs < 1 || runs > 10000000)
-                BAD("--runs: expected 1..10000000, got '%s'", optarg);
+            if (opt_whole("runs", optarg, 1, 10000000, &v) != 0)
+                QUIT2();
+            runs = (long)v;
             break;
         case 'k':
-            seed = strtoll(optarg, &end, 10);
-            if (*end != '\0' || seed < 0)
-                BAD("--seed: expected a whole number >= 0, got '%s'", optarg);
+            if (opt_whole("seed", optarg, 0, LLONG_MAX, &seed) != 0)
+                QUIT2();
             break;
         case 'j':
-            jobs = strtol(optarg, &end, 10);
-            if (*end != '\0' || jobs < 1 || jobs > 64)
-                BAD("--jobs: expected 1..64, got '%s'", optarg);
+            if (opt_whole("jobs", optarg, 1, 64, &v) != 0)
+                QUIT2();
+            jobs = (long)v;
             break;
         case 'o':
             outdir = optarg;
             break;
         case 'r':
-            one = strtol(optarg, &end, 10);
-            if (*end != '\0' || one < 0)
-                BAD("--run: expected a run index >= 0, got '%s'", optarg);
+            if (opt_whole("run", optarg, 0, LLONG_MAX, &v) != 0)
+                QUIT2();
+            one = (long)v;
             break;
         case 'C':
             csvfile = optarg;
@@ -429,10 +436,8 @@ int main(int argc, char **argv)
             integ = optarg;
             break;
         case 'd':
-            if (opt_seconds("duration", optarg, 0, &duration) != 0) {
-                par_finalize();
-                return 2;
-            }
+            if (opt_seconds("duration", optarg, 0, &duration) != 0)
+                QUIT2();
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0)
@@ -490,6 +495,7 @@ int main(int argc, char **argv)
         cfg_overrides_check_used(
             &ovr, "mc, controller, scenario, vehicle, plant, speed, disturbance", &err))
         BAD("%s", err.msg);
+    log_set_level(level);
     if (duration > 0.0 && duration < base.duration)
         base.duration = duration;
     if (runs < 0)

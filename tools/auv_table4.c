@@ -212,7 +212,6 @@ int main(int argc, char **argv)
     int c;
     log_set_program("auv-table4");
     while ((c = getopt_long(argc, argv, "hV", opts, NULL)) != -1) {
-        char *end = NULL;
         switch (c) {
         case 'c':
             snprintf(clist, sizeof clist, "%s", optarg);
@@ -236,11 +235,8 @@ int main(int argc, char **argv)
             sfile = optarg;
             break;
         case 'd':
-            duration = strtod(optarg, &end);
-            if (*end != '\0' || !(duration > 0.0)) {
-                log_error("--duration: expected a positive number of seconds, got '%s'", optarg);
+            if (opt_seconds("duration", optarg, 0, &duration) != 0)
                 return 2;
-            }
             break;
         case 's':
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {

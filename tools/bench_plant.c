@@ -81,11 +81,10 @@ int main(int argc, char **argv)
     log_set_program("bench-plant");
     while ((c = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
         if (c == 'r') {
-            reps = atoi(optarg);
-            if (reps < 1 || reps > 1000) {
-                log_error("--reps: expected 1..1000, got '%s'", optarg);
+            long long v;
+            if (opt_whole("reps", optarg, 1, 1000, &v) != 0)
                 return 2;
-            }
+            reps = (int)v;
         } else if (c == 's') {
             if (cfg_overrides_add(&ovr, optarg, &err) != 0) {
                 log_error("%s", err.msg);

@@ -6,6 +6,7 @@
  * (seq 0, 1, ...) to auv-target --lockstep, which answers with AUV_FIN_CMD. Prints the round
  * trip p50/p99/max in microseconds.
  */
+#include <limits.h>
 #include <getopt.h>
 #include <lcm/lcm.h>
 #include <math.h>
@@ -61,27 +62,28 @@ int main(int argc, char **argv)
         {"lcm-url", required_argument, NULL, 'l'}, {"run-id", required_argument, NULL, 'r'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0}};
     const char *mode = "bare", *url = NULL;
-    long n = 5000, run = 9;
+    long long n = 5000, run = 9;
     int c;
     log_set_program("bench-rtt");
     while ((c = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
         if (c == 'm')
             mode = optarg;
-        else if (c == 'n')
-            n = atol(optarg);
-        else if (c == 'l')
+        else if (c == 'n') {
+            if (opt_whole("n", optarg, 10, 10000000, &n) != 0)
+                return 2;
+        } else if (c == 'l')
             url = optarg;
-        else if (c == 'r')
-            run = atol(optarg);
-        else {
+        else if (c == 'r') {
+            if (opt_whole("run-id", optarg, 0, LLONG_MAX, &run) != 0)
+                return 2;
+        } else {
             printf("Usage: bench-rtt pong | ping --mode bare|target [--n N] [--lcm-url URL] "
                    "[--run-id R]\n");
             return c == 'h' ? 0 : 2;
         }
     }
-    if (optind >= argc || (strcmp(argv[optind], "ping") && strcmp(argv[optind], "pong")) ||
-        n < 10 || n > 10000000) {
-        log_error("expected 'ping' or 'pong' and --n of 10..1e7 (see --help)");
+    if (optind >= argc || (strcmp(argv[optind], "ping") && strcmp(argv[optind], "pong"))) {
+        log_error("expected 'ping' or 'pong' (see --help)");
         return 2;
     }
     lcm_t *lcm = lcm_create(url);
