@@ -113,6 +113,8 @@ typedef struct {
     int design_model;           /**< smc_model_t */
     double design_speed;        /**< linearisation speed [m/s]; NaN (absent) = trim speed */
     int trim;                   /**< smc_trim_t */
+    double measurement_filter;  /**< time constant of the first-order filter on every measured
+                                     state the law uses [s]; 0 = none (the law as printed) */
     smc_plane_params_t heading; /**< x = [v r psi], sigma in rad */
     smc_plane_params_t depth;   /**< x = [w q z theta], sigma in m */
     smc_provenance_t provenance;

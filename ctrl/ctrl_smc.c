@@ -8,7 +8,14 @@
  * Without the trim (x* = 0, u* = 0: `trim: none`) this is the seed's law as printed; with it,
  * the vehicle's standing needs (an elevator against its 7 N of buoyancy, a rudder and a roll
  * against the propeller torque) are fed forward instead of being held by a standing sigma
- * in the boundary layer, i.e. a standing depth error. */
+ * in the boundary layer, i.e. a standing depth error.
+ *
+ * The measurement filter (`measurement_filter`, issue 17): the law sees each measured state of
+ * its planes through x_f += dt / (T_f + dt) (x - x_f), the PID's derivative filter applied to
+ * every state it uses. Without it the thin boundary layer (eta/phi = 25 1/s in the
+ * conventional SMC) passes the sensor noise through S straight to the fins, which then chatter
+ * between the +-20 deg limits about a -5.85 deg trim; clipped unevenly, the noise rectifies into
+ * a standing depth error of about 2 cm. T_f = 0 is the law as printed, bit for bit. */
 #include <errno.h>
 #include <math.h>
 #include <string.h>
@@ -56,12 +63,29 @@ static int smc_init(void *vself, const ctrl_config_t *cfg, const ctrl_design_t *
     set_plane(&self->heading, &design->smc[0], &cfg->smc.heading);
     set_plane(&self->depth, &design->smc[1], &cfg->smc.depth);
     self->fin_limit = vehicle->fins.limit;
+    self->tf = cfg->smc.measurement_filter;
     return 0;
 }
 
 static void smc_reset(void *vself)
 {
-    (void)vself; /* the law has no memory */
+    ctrl_smc_t *self = vself;
+    self->started = 0; /* the law's only memory is its measurement filter */
+}
+
+/* One first-order filter step on n states (seeded with the first measurement); psi's index
+ * (or -1) is filtered on the circle. */
+static void filter_states(double *xf, const double *x, int n, int i_psi, double a, int seed)
+{
+    for (int i = 0; i < n; i++) {
+        if (seed) {
+            xf[i] = x[i];
+        } else if (i == i_psi) {
+            xf[i] = num_wrap_pi(xf[i] + a * num_wrap_pi(x[i] - xf[i]));
+        } else {
+            xf[i] += a * (x[i] - xf[i]);
+        }
+    }
 }
 
 /* u = u* + u_eq + u_sw for one plane; x (the state), e (its error against the reference,
@@ -88,16 +112,21 @@ static void smc_step(void *vself, const ctrl_ref_t *ref, const double x[MODEL_NX
     ctrl_smc_t *self = vself;
     unsigned f = 0;
     double sh, sd, uh, ud;
-    (void)dt;
+    const double mh[3] = {x[MX_V], x[MX_R], x[MX_PSI]};
+    const double mv[4] = {x[MX_W], x[MX_Q], x[MX_Z], x[MX_THETA]};
+    const int seed = !self->started || !(self->tf > 0.0);
+    const double a = seed ? 1.0 : dt / (self->tf + dt);
+    filter_states(self->xh_f, mh, 3, 2, a, seed);
+    filter_states(self->xv_f, mv, 4, -1, a, seed);
+    self->started = 1;
     /* heading, Eqs. 5-8: x = [v r psi], x_d = [0 r_d psi_d] */
-    const double xh[3] = {x[MX_V], x[MX_R], x[MX_PSI]};
-    const double eh[3] = {x[MX_V], x[MX_R] - ref->r_d, num_wrap_pi(x[MX_PSI] - ref->psi_d)};
+    const double *xh = self->xh_f;
+    const double eh[3] = {xh[0], xh[1] - ref->r_d, num_wrap_pi(xh[2] - ref->psi_d)};
     const double dh[3] = {0.0, 0.0, ref->r_d};
     const double rud = plane_law(&self->heading, xh, eh, dh, &sh, &uh);
     /* depth, Eqs. 24-25: x = [w q z theta], x_d = [0 thetadot_d z_d theta_d] */
-    const double xv[4] = {x[MX_W], x[MX_Q], x[MX_Z], x[MX_THETA]};
-    const double ev[4] = {x[MX_W], x[MX_Q] - ref->thetadot_d, x[MX_Z] - ref->z_d,
-                          x[MX_THETA] - ref->theta_d};
+    const double *xv = self->xv_f;
+    const double ev[4] = {xv[0], xv[1] - ref->thetadot_d, xv[2] - ref->z_d, xv[3] - ref->theta_d};
     const double dv[4] = {0.0, 0.0, ref->zdot_d, ref->thetadot_d};
     const double ele = plane_law(&self->depth, xv, ev, dv, &sd, &ud);
     out->rudder = ctrl_clamp(rud, self->fin_limit, CTRL_SAT_RUDDER, &f);

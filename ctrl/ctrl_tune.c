@@ -52,6 +52,8 @@ int ctrl_tunable(int type, const char *doc, const char *path, char *why, size_t 
     if (plane && (strcmp(l, "eta") == 0 || strcmp(l, "phi") == 0 || strcmp(l, "switching") == 0) &&
         strchr(strchr(path + 4, '.') + 1, '.') == NULL)
         return 1;
+    if (strcmp(path, "smc.measurement_filter") == 0)
+        return 1;
     if (starts(path, "smc.provenance")) {
         snprintf(why, n, "is the GA's record of the tuning, not a parameter");
         return 0;
@@ -68,6 +70,7 @@ int ctrl_retune(ctrl_t *self, const ctrl_config_t *cfg, const speed_params_t *sp
     if (self->ops == &ctrl_smc_ops) {
         smc_plane_t *pl[2] = {&self->u.smc.heading, &self->u.smc.depth};
         const smc_plane_params_t *pp[2] = {&cfg->smc.heading, &cfg->smc.depth};
+        self->u.smc.tf = cfg->smc.measurement_filter;
         for (int i = 0; i < 2; i++) {
             pl[i]->eta = pp[i]->eta;
             pl[i]->phi = pp[i]->phi;

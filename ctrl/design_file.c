@@ -236,6 +236,7 @@ void design_file_inputs(const ctrl_config_t *cfg, ctrl_config_t *out)
         pl[k]->phi = 0.0;
         pl[k]->switching = 0;
     }
+    out->smc.measurement_filter = 0.0;
     memset(&out->smc.provenance, 0, sizeof out->smc.provenance);
     out->pid.derivative_filter = 0.0;
     /* the FPDC's rules are its design and are never designed offline */

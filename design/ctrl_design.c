@@ -111,25 +111,23 @@ int smc_design_plane(smc_plane_t *pl, plane_t plane, const smc_params_t *p,
             return -EINVAL;
         }
     }
-    double Acl[DESIGN_MAXN * DESIGN_MAXN], lambda;
+    double Acl[DESIGN_MAXN * DESIGN_MAXN];
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++)
             Acl[n * i + j] = pl->A[n * i + j] - pl->B[i] * pl->K[j];
-    if (design_eig(Acl, n, pl->eig_re, pl->eig_im) != 0 ||
-        design_left_null(Acl, n, pl->S, &lambda) != 0) {
+    if (design_eig(Acl, n, pl->eig_re, pl->eig_im) != 0) {
         log_error("smc: %s plane: LAPACKE_dgeev on A - BK failed", name);
         return -EINVAL;
     }
-    /* scale S so that the psi (heading) or z (depth) coefficient is 1: sigma then reads as
-     * a heading error in rad or a depth error in m, and phi and eta have those units */
-    const double s_pos = pl->S[2];
-    if (fabs(s_pos) < 1e-12) {
-        log_error("smc: %s plane: the sliding surface does not contain the %s error", name,
-                  plane == PLANE_HEADING ? "heading" : "depth");
+    /* S: the left null vector of A - BK (Eq. 21) with the psi (heading) or z (depth)
+     * coefficient 1: sigma then reads as a heading error in rad or a depth error in m, and
+     * phi and eta have those units */
+    if (design_left_null(Acl, n, 2, pl->S) != 0) {
+        log_error("smc: %s plane: the sliding surface does not contain the %s error (A - BK "
+                  "has no left null vector with that coefficient)",
+                  name, plane == PLANE_HEADING ? "heading" : "depth");
         return -EINVAL;
     }
-    for (int i = 0; i < n; i++)
-        pl->S[i] /= s_pos;
     pl->SB = 0.0;
     for (int i = 0; i < n; i++)
         pl->SB += pl->S[i] * pl->B[i];

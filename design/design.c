@@ -17,15 +17,15 @@ int design_plane_index(plane_t plane, int i)
     return plane == PLANE_HEADING ? heading_idx[i] : depth_idx[i];
 }
 
-/* J z = F for the 7 x 7 Newton step, Gaussian elimination with partial pivoting, in place
- * (F becomes z). Written out rather than LAPACKE_dgesv because the trim is linearised next by
- * finite differences, which turn the last ulp of the trim into the 12th digit of A and B: the
- * BLAS that LAPACK happens to load here (OpenBLAS, or the reference BLAS) must not choose that
- * digit. This loop's order of operations is fixed, so the trim is the same bits everywhere.
- * Returns -1 on a zero pivot. */
-static int solve7(double *J, double *F)
+/* J z = F (N x N, row-major), Gaussian elimination with partial pivoting, in place (F
+ * becomes z). Written out rather than LAPACKE_dgesv for every solve that makes a controller
+ * (the trim's Newton step, Ackermann's C^-T e_n, the PID's gains, the sliding surface): the
+ * BLAS that LAPACK happens to load (OpenBLAS, or the reference BLAS) must not choose their last
+ * ulp, which the closed loop carries into the 12th digit of its figures (the trim's goes
+ * through finite differences into A and B). This loop's order of operations is fixed, so the
+ * designs are the same bits everywhere. Returns -1 on a zero pivot. */
+static int solve_fixed(double *J, double *F, int N)
 {
-    enum { N = 7 };
     for (int c = 0; c < N; c++) {
         int p = c;
         for (int r = c + 1; r < N; r++)
@@ -123,7 +123,7 @@ int design_trim(const model_params_t *vehicle, double U, design_trim_t *t)
             for (int k = 0; k < 3; k++)
                 J[7 * i + 4 + k] = Bf[3 * rows[i] + k];
         }
-        if (solve7(J, F) != 0)
+        if (solve_fixed(J, F, 7) != 0)
             break;
         for (int k = 0; k < 7; k++)
             z[k] += F[k];
@@ -214,8 +214,7 @@ int design_place(const double *A, const double *B, int n, const double *poles, d
     /* w = C^-T e_n, then K = w' phi(A) (Ackermann) */
     memset(w, 0, sizeof w);
     w[n - 1] = 1.0;
-    lapack_int ipiv[DESIGN_MAXN];
-    if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, n, 1, C, n, ipiv, w, 1) != 0)
+    if (solve_fixed(C, w, n) != 0)
         return -1;
     double c[DESIGN_MAXN + 1], phi[DESIGN_MAXN * DESIGN_MAXN], P[DESIGN_MAXN * DESIGN_MAXN];
     poly_from_roots(poles, n, c);
@@ -287,23 +286,35 @@ int design_eig(const double *A, int n, double *wr, double *wi)
                                                                                              : -1;
 }
 
-int design_left_null(const double *A, int n, double *S, double *lambda)
+int design_left_null(const double *A, int n, int k, double *S)
 {
-    double a[DESIGN_MAXN * DESIGN_MAXN], vl[DESIGN_MAXN * DESIGN_MAXN], wr[DESIGN_MAXN],
-        wi[DESIGN_MAXN];
-    memcpy(a, A, (size_t)(n * n) * sizeof *a);
-    if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'V', 'N', n, a, n, wr, wi, vl, n, NULL, n) != 0)
+    /* S' A = 0 with S_k = 1: the n - 1 equations of the columns other than k in the n - 1
+     * unknowns S_i, i != k (row r of the system is column j of A, its unknowns the rows of A
+     * other than k), by the fixed-order elimination, not an eigensolver; then the dropped
+     * equation, column k, must hold too (it does for a singular A whose null vector has
+     * S_k != 0: in the SMC planes column k, psi or z, is the zero column of A). */
+    const int m = n - 1;
+    double M[DESIGN_MAXN * DESIGN_MAXN], rhs[DESIGN_MAXN], scale = 0.0;
+    for (int j = 0, r = 0; j < n; j++) {
+        if (j == k)
+            continue;
+        for (int i = 0, c = 0; i < n; i++)
+            if (i != k)
+                M[m * r + c++] = A[n * i + j];
+        rhs[r++] = -A[n * k + j];
+    }
+    for (int i = 0; i < n * n; i++)
+        scale = fmax(scale, fabs(A[i]));
+    if (solve_fixed(M, rhs, m) != 0)
         return -1;
-    int best = 0;
-    for (int i = 1; i < n; i++)
-        if (hypot(wr[i], wi[i]) < hypot(wr[best], wi[best]))
-            best = i;
-    if (wi[best] != 0.0)
-        return -1; /* the null eigenvalue of A - BK is real */
-    for (int i = 0; i < n; i++)
-        S[i] = vl[n * i + best]; /* column `best` of VL */
-    *lambda = wr[best];
-    return 0;
+    for (int i = 0, c = 0; i < n; i++)
+        S[i] = i == k ? 1.0 : rhs[c++];
+    double res = 0.0, size = 0.0;
+    for (int i = 0; i < n; i++) {
+        res += S[i] * A[n * i + k];
+        size = fmax(size, fabs(S[i]));
+    }
+    return fabs(res) <= 1e-9 * scale * size ? 0 : -1;
 }
 
 void design_charpoly(const double *A, int n, double *c)
@@ -400,8 +411,7 @@ int design_pid(const double *A, const double *b, int n, int pos, int rate, doubl
             M[N * i + ng + j] = (i - j >= 0 && i - j <= dq) ? -Q[i - j] : 0.0;
         rhs[i] = ((i - m >= 0 && i - m <= dq) ? Q[i - m] : 0.0) - c0[i];
     }
-    lapack_int ipiv[DESIGN_MAXN];
-    if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, N, 1, M, N, ipiv, rhs, 1) != 0)
+    if (solve_fixed(M, rhs, N) != 0)
         return -1;
     gains[0] = rhs[0];
     gains[1] = rhs[1];

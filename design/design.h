@@ -68,10 +68,11 @@ int design_lqr(const double *A, const double *B, int n, const double *q, double 
 int design_eig(const double *A, int n, double *wr, double *wi);
 
 /**
- * Left eigenvector of A for its eigenvalue of smallest magnitude (S' A = lambda S').
- * @return 0, or -1.
+ * The left null vector of a singular A scaled to S_k = 1 (S' A = 0), by a fixed-order
+ * elimination (the same bits whatever BLAS is loaded).
+ * @return 0, or -1 when A has no left null vector with S_k != 0.
  */
-int design_left_null(const double *A, int n, double *S, double *lambda);
+int design_left_null(const double *A, int n, int k, double *S);
 
 /** Characteristic polynomial det(sI - A) = s^n + c[n-1] s^(n-1) + ... + c[0] (c[n] = 1). */
 void design_charpoly(const double *A, int n, double *c);

@@ -58,6 +58,8 @@ int ctrl_write_smc_yaml(FILE *f, const ctrl_config_t *c, const char *comment)
     if (!isnan(s->design_speed))
         fprintf(f, "  design_speed: %s\n", num(s->design_speed, b, sizeof b));
     fprintf(f, "  trim: %s\n", s->trim == SMC_TRIM_NONE ? "none" : "level");
+    if (s->measurement_filter > 0.0)
+        fprintf(f, "  measurement_filter: %s  # s\n", num(s->measurement_filter, b, sizeof b));
     plane(f, "heading", &s->heading, "rad/s", "rad");
     plane(f, "depth", &s->depth, "m/s", "m");
     fprintf(f, "  provenance:\n    tuned_by: %s\n    seed: %llu\n    generations: %d\n",

@@ -74,7 +74,7 @@ int report_t4_differences(report_t *r, const char *json_path)
                 "Table IV compares words. Of its %.0f cells, %.0f disagree with the paper's word "
                 "on %s. For every disagreeing cell auv-table4 ran the whole table again once per "
                 "single-factor change, offline (the lockstep PIL equals auv-sim bit for bit), "
-                "with the factors and their order fixed in %s before any result was seen; no "
+                "with the factors and their order fixed in %s before their results were seen; no "
                 "controller was tuned toward the paper's outcome. A cell's cause below is the "
                 "first factor in that order under which it agrees, or \"none of the factors "
                 "tried\"; all factors under which it agrees are listed beside it.",

@@ -23,8 +23,14 @@ static int plant_rhs(double t, const double *y, double *ydot, void *user)
     in.tau_d[1] = tau[1];
     in.tau_d[2] = in.tau_d[3] = in.tau_d[4] = in.tau_d[5] = 0.0;
     memcpy(in.current_ned, s->current_ned, sizeof in.current_ned);
-    if (model_rhs(&s->model, y, &in, ydot) != 0)
-        return -1; /* non-finite: stop rather than let CVODE grind to CV_TOO_MUCH_WORK */
+    if (model_rhs(&s->model, y, &in, ydot) != 0) {
+        /* non-finite: stop rather than let CVODE grind to CV_TOO_MUCH_WORK. Kept, because
+         * CVODE does not always say so: depending on where its step stands it reports this
+         * as CV_RHSFUNC_FAIL or, having cut h to nothing, as CV_CONV_FAILURE. */
+        if (isnan(s->rhs_bad_t))
+            s->rhs_bad_t = t;
+        return -1;
+    }
     if (s->lag) {
         const double tc = s->model.p.fins.time_constant;
         ydot[MODEL_NX] = (s->servo.rudder - y[MODEL_NX]) / tc;
@@ -48,6 +54,7 @@ int plant_init(plant_t *self, const model_params_t *vehicle, const plant_setting
     self->cmd = neutral;
     dist_init(&self->dist, &env->dist);
     noise_init(&self->noise, &env->noise);
+    self->rhs_bad_t = NAN;
     self->lag = vehicle->fins.time_constant > 0.0;
     self->n = MODEL_NX + (self->lag ? 2 : 0);
     memcpy(self->y, x0, MODEL_NX * sizeof *x0);
@@ -105,8 +112,12 @@ int plant_step(plant_t *self, const fin_cmd_t *cmd)
     if (integ_advance(&self->integ, t_next, ynew, msg, sizeof msg) != 0) {
         char st[300];
         describe_state(self, st, sizeof st);
-        snprintf(self->err, sizeof self->err, "plant: %s; last good state at t = %.6f s: %s", msg,
-                 self->t, st);
+        char why[64] = "";
+        if (!isnan(self->rhs_bad_t))
+            snprintf(why, sizeof why,
+                     "the right-hand side was not finite at t = %.6f s: ", self->rhs_bad_t);
+        snprintf(self->err, sizeof self->err, "plant: %s%s; last good state at t = %.6f s: %s", why,
+                 msg, self->t, st);
         return -1;
     }
     memcpy(self->y, ynew, (size_t)self->n * sizeof *ynew);

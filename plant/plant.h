@@ -53,6 +53,7 @@ typedef struct {
     char err[768];      /**< why the last plant_step failed */
     int fault_nan;      /**< fault injection (tests): the thrust is NaN from fault_nan_t on */
     double fault_nan_t; /**< [s] */
+    double rhs_bad_t;   /**< first time the right-hand side was not finite [s]; NaN: never */
 } plant_t;
 
 /**

@@ -374,7 +374,8 @@ const char *const *ap_tunable_keys(int type)
                                       "speed.u_d",
                                       "speed.i_limit",
                                       NULL};
-    static const char *const smc[] = {"controller.smc.heading.eta",
+    static const char *const smc[] = {"controller.smc.measurement_filter",
+                                      "controller.smc.heading.eta",
                                       "controller.smc.heading.phi",
                                       "controller.smc.heading.switching",
                                       "controller.smc.depth.eta",

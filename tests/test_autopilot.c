@@ -294,6 +294,22 @@ START_TEST(param_refusals_say_why)
 }
 END_TEST
 
+/* The SMC's measurement filter is a run-time key: set in flight, checked by its range, and the
+ * running law's time constant changes at the boundary (its filtered states carry on). */
+START_TEST(smc_measurement_filter_is_set_in_flight)
+{
+    setup_ap(1);
+    const double tf0 = g.ctl.u.smc.tf;
+    refused("controller.smc.measurement_filter", "11",
+            "controller.smc.measurement_filter: 11 s is out of range: must be <= 10 s");
+    param(2, "controller.smc.measurement_filter", "0.125", 21, 50);
+    ck_assert_double_eq(g.ctl.u.smc.tf, tf0);
+    ck_assert_int_eq(ap_commit(&g.ap, &g.ctl, 51), 1);
+    ck_assert_double_eq(g.ctl.u.smc.tf, 0.125);
+    ck_assert_double_eq(ap_active(&g.ap)->c.smc.measurement_filter, 0.125);
+}
+END_TEST
+
 /* A refused request leaves a change that waits untouched: the prepared block holds only
  * accepted values. */
 START_TEST(refused_request_keeps_the_staged_change)
@@ -508,6 +524,7 @@ Suite *autopilot_suite(void)
     tcase_add_test(tc, shipped_lawnmower_mission_loads);
     tcase_add_test(tc, param_change_takes_effect_at_the_cycle_boundary);
     tcase_add_test(tc, param_refusals_say_why);
+    tcase_add_test(tc, smc_measurement_filter_is_set_in_flight);
     tcase_add_test(tc, refused_request_keeps_the_staged_change);
     tcase_add_test(tc, cfg_set_path_validates_and_restores);
     tcase_add_test(tc, setpoint_out_of_range_is_refused_with_its_reason);

@@ -140,19 +140,25 @@ START_TEST(noise_is_seeded_and_zero_sigma_is_exact)
 }
 END_TEST
 
+/* The shipped vehicle and plant settings, no environment, level at 1.54 m/s. */
+static void fixture(model_params_t *p, plant_settings_t *s, plant_env_t *env, double *x0)
+{
+    tu_vehicle(p);
+    tu_settings(s);
+    tu_env_none(env);
+    tu_x0(x0, 1.54);
+}
+
 START_TEST(integrator_failure_reports_time_flag_and_state)
 {
     model_params_t p;
-    tu_vehicle(&p);
     plant_settings_t s;
     plant_env_t env;
-    tu_settings(&s);
-    tu_env_none(&env);
+    double x0[MODEL_NX];
+    fixture(&p, &s, &env, x0);
     s.integ.max_steps = 1;
     s.integ.rtol = 1e-12;
     s.integ.atol = 1e-14;
-    double x0[MODEL_NX];
-    tu_x0(x0, 1.54);
     static plant_t pl;
     ck_assert_int_eq(plant_init(&pl, &p, &s, &env, 0.0, x0), 0);
     const fin_cmd_t cmd = {20 * DEG, 20 * DEG, p.prop.X_prop};
@@ -164,6 +170,38 @@ START_TEST(integrator_failure_reports_time_flag_and_state)
     ck_assert_msg(strstr(pl.err, "last good state at t = ") != NULL, "%s", pl.err);
     ck_assert_msg(strstr(pl.err, " z=30") != NULL, "%s", pl.err);
     plant_free(&pl);
+}
+END_TEST
+
+/* A non-finite right-hand side (the fault injection's NaN thrust from t = 1 s) stops the run
+ * at the sample before it and says so, whichever flag CVODE gives it (CV_RHSFUNC_FAIL, or
+ * CV_CONV_FAILURE once it has cut h to nothing), under each of the fin commands below. */
+START_TEST(nonfinite_rhs_is_reported_as_such)
+{
+    model_params_t p;
+    plant_settings_t s;
+    plant_env_t env;
+    double x0[MODEL_NX];
+    fixture(&p, &s, &env, x0);
+    const double fins[3] = {0.0, 1e-4, 5 * DEG}; /* below and above the re-init threshold */
+    for (int c = 0; c < 3; c++) {
+        static plant_t pl;
+        ck_assert_int_eq(plant_init(&pl, &p, &s, &env, 0.0, x0), 0);
+        pl.fault_nan = 1;
+        pl.fault_nan_t = 1.0;
+        int rc = 0, k = 0;
+        for (; k < 200 && rc == 0; k++) {
+            const double d = k % 2 ? fins[c] : 0.0;
+            const fin_cmd_t cmd = {d, -d, p.prop.X_prop};
+            rc = plant_step(&pl, &cmd);
+        }
+        ck_assert_int_ne(rc, 0);
+        ck_assert_double_eq_tol(pl.t, 1.0, 1e-9);
+        ck_assert_msg(strstr(pl.err, "the right-hand side was not finite at t = 1.0") != NULL, "%s",
+                      pl.err);
+        ck_assert_msg(strstr(pl.err, "last good state at t = 1.000000 s") != NULL, "%s", pl.err);
+        plant_free(&pl);
+    }
 }
 END_TEST
 
@@ -180,6 +218,7 @@ Suite *plant_suite(void)
     tcase_add_test(p, constant_current_drifts_the_vehicle);
     tcase_add_test(p, noise_is_seeded_and_zero_sigma_is_exact);
     tcase_add_test(p, integrator_failure_reports_time_flag_and_state);
+    tcase_add_test(p, nonfinite_rhs_is_reported_as_such);
     suite_add_tcase(s, p);
     return s;
 }

@@ -124,16 +124,23 @@ START_TEST(lqr_surface_keeps_the_zero_pole)
 }
 END_TEST
 
+/* The shipped conventional SMC, designed, with the measurement filter's time constant tf. */
+static void smc_with_filter(ctrl_t *ctl, ctrl_config_t *c, model_params_t *v, double tf)
+{
+    speed_params_t sp;
+    tu_vehicle(v);
+    tu_controller("smc", c);
+    tu_speed(&sp);
+    c->smc.measurement_filter = tf;
+    ck_assert_int_eq(ctrl_design_init(ctl, c, &sp, v), 0);
+}
+
 START_TEST(zero_tracking_error_gives_zero_switching)
 {
     model_params_t v;
     ctrl_config_t c;
-    speed_params_t sp;
-    tu_vehicle(&v);
-    tu_controller("smc", &c);
-    tu_speed(&sp);
     static ctrl_t ctl;
-    ck_assert_int_eq(ctrl_design_init(&ctl, &c, &sp, &v), 0);
+    smc_with_filter(&ctl, &c, &v, 0.0); /* the law itself: each step sees its measurement */
     ctrl_ref_t r = {0};
     r.psi_d = 0.3;
     r.r_d = 0.01;
@@ -183,16 +190,18 @@ START_TEST(sat_is_continuous_across_the_boundary_layer)
 }
 END_TEST
 
-/* Test case 1 without sensor noise: after each heading step's reaching phase (once the
- * reference has stopped moving), sigma enters the boundary layer and stays there until the
- * next step. */
+/* Test case 1 without sensor noise, the law as printed (no measurement filter): after each
+ * heading step's reaching phase (once the reference has stopped moving), sigma enters the
+ * boundary layer and stays there until the next step. (The filter's lag lets sigma overshoot
+ * the conventional SMC's thin heading layer, 0.29 deg, to about 2.3 times its width.) */
 START_TEST(sigma_returns_to_and_stays_in_the_boundary_layer)
 {
     static sim_scenario_t s;
     ctrl_config_t c;
     cl_trace_t tr;
     tu_controller("smc", &c);
-    tu_run("smc", "test-case-1", 1, &tr, &s);
+    c.smc.measurement_filter = 0.0;
+    tu_run_with(&c, "test-case-1", 1, &tr, &s);
     const double phi = c.smc.heading.phi;
     const double starts[3] = {0.0, 40.0, 100.0}, ends[3] = {40.0, 100.0, 160.0};
     for (int k = 0; k < 3; k++) {
@@ -266,19 +275,9 @@ START_TEST(trim_feed_forward_removes_the_standing_depth_error)
     for (int k = 0; k < 2; k++) {
         ctrl_config_t c;
         cl_trace_t tr;
-        model_params_t v;
-        plant_settings_t set;
-        speed_params_t sp;
-        tu_vehicle(&v);
-        tu_settings(&set);
         tu_controller("smc", &c);
-        tu_speed(&sp);
-        tu_scenario("test-case-1", &s);
-        cfg_defaults(&noise_schema, &s.plant.noise);
         c.smc.trim = k == 0 ? SMC_TRIM_LEVEL : SMC_TRIM_NONE;
-        const cl_setup_t su = {&v, &set, &s, &c, &sp};
-        char msg[512];
-        ck_assert_msg(closedloop_run(&su, NULL, &tr, NULL, msg, sizeof msg) == 0, "%s", msg);
+        tu_run_with(&c, "test-case-1", 1, &tr, &s);
         double sum = 0.0;
         size_t n = 0;
         for (size_t i = 0; i < tr.n; i++)
@@ -292,6 +291,81 @@ START_TEST(trim_feed_forward_removes_the_standing_depth_error)
     ck_assert_msg(fabs(err[0]) < 1e-3, "trim: level: standing depth error %g m", err[0]);
     ck_assert_msg(fabs(err[1]) > 0.05, "trim: none: standing depth error %g m (%s)", err[1],
                   modes[1]);
+}
+END_TEST
+
+/* The measurement filter (smc.measurement_filter): seeded by the first measurement after a
+ * reset, then first order, x_f += dt / (T_f + dt) (x - x_f), psi on the circle. */
+START_TEST(measurement_filter_is_first_order_seeded_and_wraps_psi)
+{
+    model_params_t v;
+    ctrl_config_t c;
+    static ctrl_t ctl;
+    smc_with_filter(&ctl, &c, &v, 0.05);
+    ctrl_ref_t r = {0};
+    r.z_d = 30.0;
+    r.u_d = 1.54;
+    r.theta_max = 0.349;
+    double x[MODEL_NX] = {0};
+    x[MX_U] = 1.54;
+    x[MX_Z] = 30.0;
+    x[MX_PSI] = NUM_PI - 0.01;
+    ctrl_out_t o;
+    const double dt = 0.01, a = dt / (0.05 + dt);
+    ctrl_step(&ctl, &r, x, dt, &o);
+    const ctrl_smc_t *f = &ctl.u.smc;
+    ck_assert_double_eq(f->xv_f[2], 30.0); /* seeded: no lag from zero */
+    ck_assert_double_eq(f->xh_f[2], NUM_PI - 0.01);
+    x[MX_Z] = 31.0;
+    x[MX_PSI] = -NUM_PI + 0.01; /* 0.02 rad on, across the cut */
+    double want = 30.0;
+    for (int k = 0; k < 5; k++) {
+        ctrl_step(&ctl, &r, x, dt, &o);
+        want += a * (31.0 - want);
+    }
+    ck_assert_double_eq_tol(f->xv_f[2], want, 1e-12);
+    ck_assert_double_gt(fabs(f->xh_f[2]), NUM_PI - 0.01); /* moved on, past the cut or near it */
+    ck_assert_double_lt(
+        fabs(num_wrap_pi(f->xh_f[2] - (NUM_PI - 0.01)) - 0.02 * (1.0 - pow(1.0 - a, 5))), 1e-12);
+    ctrl_reset(&ctl);
+    ctrl_step(&ctl, &r, x, dt, &o);
+    ck_assert_double_eq(f->xv_f[2], 31.0); /* a reset seeds it again */
+}
+END_TEST
+
+/* Test case 1 with its sensor noise, the conventional SMC: without the filter its thin
+ * boundary layer chatters the elevator between the fin limits and the noise rectifies into a
+ * standing depth error over 1 cm; with the shipped filter the standing error is under 1 cm and
+ * the elevator moves less (issue 17). */
+START_TEST(measurement_filter_keeps_the_noise_from_the_standing_depth_error)
+{
+    static sim_scenario_t s;
+    double err[2], tv[2];
+    for (int k = 0; k < 2; k++) {
+        ctrl_config_t c;
+        cl_trace_t tr;
+        tu_controller("smc", &c);
+        ck_assert_double_gt(c.smc.measurement_filter, 0.0); /* shipped on */
+        if (k == 1)
+            c.smc.measurement_filter = 0.0;
+        tu_run_with(&c, "test-case-1", 0, &tr, &s);
+        ck_assert_double_gt(s.plant.noise.depth, 0.0);
+        double sum = 0.0, moved = 0.0;
+        size_t n = 0;
+        for (size_t i = 1; i < tr.n; i++)
+            if (tr.s[i].t >= 0.9 * s.ref.duration) {
+                sum += tr.s[i].z - tr.s[i].z_d;
+                moved += fabs(tr.s[i].elevator - tr.s[i - 1].elevator);
+                n++;
+            }
+        err[k] = sum / (double)n;
+        tv[k] = moved;
+        closedloop_free(&tr);
+    }
+    ck_assert_msg(fabs(err[0]) < 0.01, "filtered: standing depth error %g m", err[0]);
+    ck_assert_msg(fabs(err[1]) > 0.01, "unfiltered: standing depth error %g m", err[1]);
+    ck_assert_msg(tv[0] < 0.5 * tv[1], "elevator travel %g rad filtered, %g unfiltered", tv[0],
+                  tv[1]);
 }
 END_TEST
 
@@ -309,6 +383,8 @@ Suite *smc_suite(void)
     tcase_add_test(tc, sigma_returns_to_and_stays_in_the_boundary_layer);
     tcase_add_test(tc, trim_is_an_equilibrium_of_the_nonlinear_model);
     tcase_add_test(tc, trim_feed_forward_removes_the_standing_depth_error);
+    tcase_add_test(tc, measurement_filter_is_first_order_seeded_and_wraps_psi);
+    tcase_add_test(tc, measurement_filter_keeps_the_noise_from_the_standing_depth_error);
     suite_add_tcase(s, tc);
     return s;
 }

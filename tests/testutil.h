@@ -70,24 +70,32 @@ static inline void tu_scenario(const char *name, sim_scenario_t *s)
     ck_assert_msg(sim_scenario_load(path, s, NULL, &err) == 0, "%s", err.msg);
 }
 
-/* Runs a controller file on a scenario file (optionally without sensor noise). */
-static inline void tu_run(const char *ctrl, const char *scn, int no_noise, cl_trace_t *tr,
-                          sim_scenario_t *s_out)
+/* Runs a controller (as loaded, perhaps changed) on a scenario file, optionally without
+ * sensor noise, with the shipped vehicle, plant settings and speed loop. */
+static inline void tu_run_with(const ctrl_config_t *c, const char *scn, int no_noise,
+                               cl_trace_t *tr, sim_scenario_t *s_out)
 {
     model_params_t v;
     plant_settings_t set;
-    ctrl_config_t c;
     speed_params_t sp;
     tu_vehicle(&v);
     tu_settings(&set);
-    tu_controller(ctrl, &c);
     tu_speed(&sp);
     tu_scenario(scn, s_out);
     if (no_noise)
         cfg_defaults(&noise_schema, &s_out->plant.noise);
-    const cl_setup_t su = {&v, &set, s_out, &c, &sp};
+    const cl_setup_t su = {&v, &set, s_out, c, &sp};
     char err[512];
     ck_assert_msg(closedloop_run(&su, NULL, tr, NULL, err, sizeof err) == 0, "%s", err);
+}
+
+/* Runs a controller file on a scenario file (optionally without sensor noise). */
+static inline void tu_run(const char *ctrl, const char *scn, int no_noise, cl_trace_t *tr,
+                          sim_scenario_t *s_out)
+{
+    ctrl_config_t c;
+    tu_controller(ctrl, &c);
+    tu_run_with(&c, scn, no_noise, tr, s_out);
 }
 
 #endif

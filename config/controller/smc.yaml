@@ -20,6 +20,12 @@ name: conventional SMC
 smc:
   design_model: linearized
   trim: level
+  # a first-order filter, like the PID's derivative filter, on every measured state the law
+  # uses (issue 17): without it the thin boundary layer passes the sensor noise to the fins,
+  # which chatter between their limits about the trim and rectify it into a standing depth
+  # error. 0.1 s: the smallest of 0.02, 0.05, 0.1 and 0.2 s that keeps every shipped test case
+  # and scenario within 1 cm with margin, over the last 10 % and the last 20 s (README)
+  measurement_filter: 0.1  # s
   heading:
     poles: [-2.3, -1.0]       # 1/s, besides the pole at zero
     eta: 0.5                  # rad/s, switching gain

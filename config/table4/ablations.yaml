@@ -1,5 +1,5 @@
-# The Table IV ablations (auv-table4 --ablations): single-factor changes, fixed before any
-# result was seen and never tuned toward the paper. For each cell of Table IV that disagrees
+# The Table IV ablations (auv-table4 --ablations): single-factor changes, each fixed before
+# its Table IV results were seen and never tuned toward the paper. For each cell of Table IV that disagrees
 # with the paper's word, auv-table4 runs the whole table once per factor (every controller
 # on both test cases, offline: lockstep PIL equals auv-sim bit for bit) with only that factor
 # changed, and records the cell's figure and whether it then agrees. The report names, per
@@ -32,6 +32,11 @@ factors:
   - name: no-trim
     what: both SMCs designed about the fins at zero, without the trim feed-forward (the law as printed)
     set: controller.smc.trim=none
+    controllers: smc, smc-ga
+  # added with the SMCs' measurement filter (issue 17), as no-trim was with the trim
+  - name: no-filter
+    what: both SMCs without their measurement filter (smc.measurement_filter 0, the law as printed)
+    set: controller.smc.measurement_filter=0
     controllers: smc, smc-ga
   - name: pid-lqr
     what: the PID tuned by LQR with Bryson's rule (config/controller/pid-lqr.yaml) instead of pole placement
