@@ -345,7 +345,7 @@ static const cfg_field_t smc_fields[] = {
     CFG_DBL(smc_params_t, design_speed, "design_speed", CFG_POS | CFG_HAS_HI, 0.0, 5.0, NAN, "m/s"),
     CFG_ENUMF(smc_params_t, trim, "trim", 0, trim_names, SMC_TRIM_LEVEL),
     CFG_DBL(smc_params_t, measurement_filter, "measurement_filter", CFG_NONNEG | CFG_HAS_HI, 0.0,
-            10.0, 0.0, "s"),
+            1.0, 0.0, "s"),
     CFG_SUBF(smc_params_t, heading, "heading", REQ, plane_schema),
     CFG_SUBF(smc_params_t, depth, "depth", REQ, plane_schema),
     CFG_SUBF(smc_params_t, provenance, "provenance", 0, prov_schema),

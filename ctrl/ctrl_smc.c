@@ -12,10 +12,11 @@
  *
  * The measurement filter (`measurement_filter`, issue 17): the law sees each measured state of
  * its planes through x_f += dt / (T_f + dt) (x - x_f), the PID's derivative filter applied to
- * every state it uses. Without it the thin boundary layer (eta/phi = 25 1/s in the
- * conventional SMC) passes the sensor noise through S straight to the fins, which then chatter
- * between the +-20 deg limits about a -5.85 deg trim; clipped unevenly, the noise rectifies into
- * a standing depth error of about 2 cm. T_f = 0 is the law as printed, bit for bit. */
+ * every state it uses. Without it the thin boundary layer (eta/phi = 25 1/s in depth and
+ * 100 1/s in heading in the conventional SMC) passes the sensor noise through S straight to the
+ * fins, which then chatter between the +-20 deg limits about a -5.85 deg trim; clipped unevenly,
+ * the noise rectifies into a standing depth error of about 2 cm. T_f = 0 is the law as printed, bit
+ * for bit. */
 #include <errno.h>
 #include <math.h>
 #include <string.h>
@@ -73,12 +74,13 @@ static void smc_reset(void *vself)
     self->started = 0; /* the law's only memory is its measurement filter */
 }
 
-/* One first-order filter step on n states (seeded with the first measurement); psi's index
- * (or -1) is filtered on the circle. */
+/* One first-order filter step on n states (seeded with the first measurement, and again
+ * where the filter holds a non-finite value, so that one bad sample is not kept); psi's
+ * index (or -1) is filtered on the circle. */
 static void filter_states(double *xf, const double *x, int n, int i_psi, double a, int seed)
 {
     for (int i = 0; i < n; i++) {
-        if (seed) {
+        if (seed || !isfinite(xf[i])) {
             xf[i] = x[i];
         } else if (i == i_psi) {
             xf[i] = num_wrap_pi(xf[i] + a * num_wrap_pi(x[i] - xf[i]));

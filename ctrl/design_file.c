@@ -229,7 +229,8 @@ void design_file_inputs(const ctrl_config_t *cfg, ctrl_config_t *out)
 {
     *out = *cfg;
     memset(out->name, 0, sizeof out->name);
-    /* the SMC's switching law and the PID's filter act at run time, not in the design */
+    /* the SMC's switching law and measurement filter and the PID's filter act at run time,
+     * not in the design */
     smc_plane_params_t *pl[2] = {&out->smc.heading, &out->smc.depth};
     for (int k = 0; k < 2; k++) {
         pl[k]->eta = 0.0;

@@ -123,8 +123,8 @@ int smc_design_plane(smc_plane_t *pl, plane_t plane, const smc_params_t *p,
      * coefficient 1: sigma then reads as a heading error in rad or a depth error in m, and
      * phi and eta have those units */
     if (design_left_null(Acl, n, 2, pl->S) != 0) {
-        log_error("smc: %s plane: the sliding surface does not contain the %s error (A - BK "
-                  "has no left null vector with that coefficient)",
+        log_error("smc: %s plane: A - BK has no left null vector with a %s coefficient (it is "
+                  "not singular, or its null space is not one line): no sliding surface",
                   name, plane == PLANE_HEADING ? "heading" : "depth");
         return -EINVAL;
     }

@@ -18,8 +18,9 @@ int design_plane_index(plane_t plane, int i)
 }
 
 /* J z = F (N x N, row-major), Gaussian elimination with partial pivoting, in place (F
- * becomes z). Written out rather than LAPACKE_dgesv for every solve that makes a controller
- * (the trim's Newton step, Ackermann's C^-T e_n, the PID's gains, the sliding surface): the
+ * becomes z). Written out rather than LAPACKE_dgesv for every solve that makes the shipped
+ * controllers (the trim's Newton step, Ackermann's C^-T e_n, the PID's gains by pole
+ * placement, the sliding surface; the LQR designs still use LAPACK's Schur form): the
  * BLAS that LAPACK happens to load (OpenBLAS, or the reference BLAS) must not choose their last
  * ulp, which the closed loop carries into the 12th digit of its figures (the trim's goes
  * through finite differences into A and B). This loop's order of operations is fixed, so the

@@ -3,8 +3,10 @@
  * @brief Linear design at init: the planes' design models from the one vehicle model, pole
  * placement (Ackermann), the sliding surface (seed Eqs. 20-21) and PID pole placement.
  *
- * LAPACK through LAPACKE does the eigenvalue problems and the linear solves. Offline only:
- * the tools link it, the real-time target does not (it loads a design file, design_file.h).
+ * LAPACK through LAPACKE does the eigenvalue problems and the LQR's Schur form; the linear
+ * solves of the trim, pole placement and the sliding surface are a fixed-order elimination of
+ * our own, so those designs are the same bits whatever BLAS LAPACK loads. Offline only: the
+ * tools link it, the real-time target does not (it loads a design file, design_file.h).
  */
 #ifndef AUV_DESIGN_H
 #define AUV_DESIGN_H

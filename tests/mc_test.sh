@@ -55,8 +55,9 @@ cmp -s "$T/a/runs.csv" "$T/c/runs.csv" && bad "another seed gave the same runs" 
 # 3c. the machine's BLAS changes no number. OpenBLAS (what Debian's alternatives pick) chose
 #     its code by its thread count: OPENBLAS_NUM_THREADS=1, as a process under mpirun gets,
 #     must give the same bits as two threads; Debian's reference BLAS and LAPACK, instead of
-#     OpenBLAS, every number within 1e-12 relative. Campaign, GA (result and history), one
-#     run's metrics and Table IV.
+#     OpenBLAS, the same bits too (the shipped designs' solves are our own fixed-order
+#     elimination, design/design.c). Campaign, GA (result and history), one run's metrics and
+#     Table IV.
 ma=$(gcc -print-multiarch 2>/dev/null || echo x86_64-linux-gnu)
 REF="/usr/lib/$ma/blas:/usr/lib/$ma/lapack"
 blas=$(ldd "$MC" | awk '/libblas|libopenblas/ { print $3 }' | tr '\n' ' ')
@@ -90,8 +91,8 @@ if [ -e "/usr/lib/$ma/lapack/liblapack.so.3" ] && [ -e "/usr/lib/$ma/blas/libbla
         bad "LD_LIBRARY_PATH did not bring the reference LAPACK"
     for f in runs.csv summary-cut.json ga.yaml ga.csv m.json t4/smc-ga-test-case-1.json \
         t4/pid-test-case-2.json; do
-        r=$(numclose "$T/bl-def/$f" "$T/bl-ref/$f" 1e-12) && ok ||
-            bad "reference BLAS: $f: $r (lines of other text, largest relative difference)"
+        cmp -s "$T/bl-def/$f" "$T/bl-ref/$f" && ok ||
+            bad "reference BLAS: $f differs: $(numclose "$T/bl-def/$f" "$T/bl-ref/$f" 0) (lines of other text, largest relative difference)"
     done
     echo "mc: reference BLAS/LAPACK against $blas: runs.csv within $(numclose "$T/bl-def/runs.csv" "$T/bl-ref/runs.csv" 1 | cut -d' ' -f2) relative"
 else

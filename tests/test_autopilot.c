@@ -300,8 +300,8 @@ START_TEST(smc_measurement_filter_is_set_in_flight)
 {
     setup_ap(1);
     const double tf0 = g.ctl.u.smc.tf;
-    refused("controller.smc.measurement_filter", "11",
-            "controller.smc.measurement_filter: 11 s is out of range: must be <= 10 s");
+    refused("controller.smc.measurement_filter", "2",
+            "controller.smc.measurement_filter: 2 s is out of range: must be <= 1 s");
     param(2, "controller.smc.measurement_filter", "0.125", 21, 50);
     ck_assert_double_eq(g.ctl.u.smc.tf, tf0);
     ck_assert_int_eq(ap_commit(&g.ap, &g.ctl, 51), 1);

@@ -116,8 +116,10 @@ START_TEST(a_changed_vehicle_or_design_input_is_refused_and_named)
     c2.type = CTRL_TYPE_PID;
     ck_assert_int_eq(design_file_check(&d, "D.yaml", &c2, &v, "C.yaml", "V.yaml", "", &err), -1);
     ck_assert_ptr_nonnull(strstr(err.msg, "another controller type"));
-    /* what the design does not use may change: the switching law, the name, the provenance */
+    /* what the design does not use may change: the switching law, the measurement filter, the
+     * name, the provenance */
     c2 = c;
+    c2.smc.measurement_filter = c.smc.measurement_filter + 0.25;
     c2.smc.heading.eta = 0.1;
     c2.smc.depth.phi = 0.9;
     c2.smc.heading.switching = SMC_TANH;

@@ -103,6 +103,7 @@ START_TEST(written_controller_reads_back_bit_for_bit)
     tu_controller("smc-ga", &c);
     c.smc.heading.eta = 0.6539782929364949;
     c.smc.depth.phi = 1.0 / 3.0;
+    c.smc.measurement_filter = 0.1 / 3.0;
     snprintf(c.smc.provenance.tuned_by, sizeof c.smc.provenance.tuned_by, "auv-ga");
     c.smc.provenance.seed = 7;
     char buf[8192];
@@ -116,6 +117,7 @@ START_TEST(written_controller_reads_back_bit_for_bit)
                   "%s\n%s", err.msg, buf);
     ck_assert(memcmp(&back.smc.heading.eta, &c.smc.heading.eta, sizeof(double)) == 0);
     ck_assert(memcmp(&back.smc.depth.phi, &c.smc.depth.phi, sizeof(double)) == 0);
+    ck_assert(memcmp(&back.smc.measurement_filter, &c.smc.measurement_filter, sizeof(double)) == 0);
     ck_assert_double_eq(back.smc.heading.poles[0], c.smc.heading.poles[0]);
     ck_assert_str_eq(back.smc.provenance.tuned_by, "auv-ga");
     ck_assert_str_eq(back.name, c.name);

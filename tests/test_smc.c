@@ -5,6 +5,7 @@
 #include "eval/closedloop.h"
 #include "ctrl/ctrl_smc.h"
 #include "design/ctrl_design.h"
+#include "design/design.h"
 #include "common/num.h"
 #include "testutil.h"
 
@@ -40,6 +41,22 @@ START_TEST(surface_is_left_null_vector_with_requested_poles)
     const double wd[4] = {0.0, c.smc.depth.poles[0], c.smc.depth.poles[1], c.smc.depth.poles[2]};
     check_design(&h, wh, 3);
     check_design(&d, wd, 4);
+}
+END_TEST
+
+/* The surface's solve on its own: a singular matrix whose third row is 2 r1 - r2 has the
+ * left null vector (2, -1, -1), i.e. (-2, 1, 1) with S_2 = 1, though no column is zero; a
+ * regular matrix has none, and says so. */
+START_TEST(left_null_vector_solves_generic_and_refuses_regular)
+{
+    const double A[9] = {1, 2, 3, 4, 5, 7, 2 - 4, 4 - 5, 6 - 7};
+    double S[3];
+    ck_assert_int_eq(design_left_null(A, 3, 2, S), 0);
+    ck_assert_double_eq_tol(S[0], -2.0, 1e-14);
+    ck_assert_double_eq_tol(S[1], 1.0, 1e-14);
+    ck_assert_double_eq(S[2], 1.0);
+    const double R[9] = {1, 2, 3, 4, 5, 7, 0, 1, 1};
+    ck_assert_int_eq(design_left_null(R, 3, 2, S), -1);
 }
 END_TEST
 
@@ -330,6 +347,14 @@ START_TEST(measurement_filter_is_first_order_seeded_and_wraps_psi)
     ctrl_reset(&ctl);
     ctrl_step(&ctl, &r, x, dt, &o);
     ck_assert_double_eq(f->xv_f[2], 31.0); /* a reset seeds it again */
+    x[MX_Z] = NAN; /* one bad sample is not kept: the next good one seeds the filter again */
+    ctrl_step(&ctl, &r, x, dt, &o);
+    x[MX_Z] = 32.0;
+    ctrl_step(&ctl, &r, x, dt, &o);
+    ck_assert_double_eq(f->xv_f[2], 32.0);
+    for (int i = 0; i < 4; i++)
+        ck_assert(isfinite(f->xv_f[i]) && (i > 2 || isfinite(f->xh_f[i])));
+    ck_assert(isfinite(o.elevator) && isfinite(o.rudder));
 }
 END_TEST
 
@@ -375,6 +400,7 @@ Suite *smc_suite(void)
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, surface_is_left_null_vector_with_requested_poles);
+    tcase_add_test(tc, left_null_vector_solves_generic_and_refuses_regular);
     tcase_add_test(tc, explicit_seed_design_model_gives_a_valid_surface);
     tcase_add_test(tc, lqr_matches_textbook_solutions);
     tcase_add_test(tc, lqr_surface_keeps_the_zero_pole);

@@ -254,27 +254,32 @@ static void write_definitions(report_t *r)
 static void write_standing(report_t *r)
 {
     report_heading(r, 3, "Standing errors, and the trim");
+    /* the measurement filter as the two SMC files have it (issue 17): said only when on */
+    char filt[640] = "";
+    const double tc = g.conv.smc.measurement_filter, tg = g.ga.smc.measurement_filter;
+    if (tc > 0.0 || tg > 0.0)
+        snprintf(filt, sizeof filt,
+                 "The SMCs see each measured state of their planes through a first-order filter, "
+                 "as the PID sees its rates (smc.measurement_filter: %.3g s conventional, %.3g s "
+                 "proposed; 0 is none): without it a thin boundary layer passes the sensor noise "
+                 "to the fins, which chatter between their limits about the trim elevator, and "
+                 "the unevenly clipped noise rectifies into a standing depth error (about 2 cm "
+                 "for the conventional SMC of issue 17); the GA tuned the proposed SMC with the "
+                 "filter of its file in place. ",
+                 tc, tg);
     report_para(r,
                 "%s is %+.1f N buoyant, and propeller torque rolls it: every controller holds a "
                 "trim elevator and rudder to fly level and straight. auv-design solves that trim "
                 "(Newton on the model, printed first by auv-design), and both SMCs are designed "
                 "about it with the trim as feed-forward in the equivalent control (smc.trim: "
                 "level; smc.trim: none is the seed's law as printed, designed about fins at "
-                "zero). Both SMCs also see each measured state of their planes through a "
-                "first-order filter, as the PID sees its rates (smc.measurement_filter: %.3g s "
-                "conventional, %.3g s proposed): without it the conventional "
-                "SMC's thin boundary layer passes the sensor noise to the fins, which chatter "
-                "between their limits about the trim elevator, and the unevenly clipped noise "
-                "rectifies into a standing depth error of about 2 cm; the GA tuned the proposed "
-                "SMC with the filter in place. "
-                "The PID holds the trim by its integral. The FPDC is a PD by design "
+                "zero). %sThe PID holds the trim by its integral. The FPDC is a PD by design "
                 "(seed 2.4): with no integral and no feed-forward it can hold a non-zero fin "
                 "only with a non-zero error, so its standing errors below are the price of the "
                 "trim through its surface's gain, the design's nature rather than a defect. "
                 "Means over the last 10 %% of each PIL run; signed errors are reference minus "
                 "vehicle.",
-                g.v.name, g.v.mass.B - g.v.mass.W, g.conv.smc.measurement_filter,
-                g.ga.smc.measurement_filter);
+                g.v.name, g.v.mass.B - g.v.mass.W, filt);
     report_row(r, "| controller, test case | depth error | heading error | pitch error "
                   "(cascade) | elevator | rudder |");
     report_row(r, "|---|---|---|---|---|---|");
