@@ -6,6 +6,11 @@
 
 #include "common/log.h"
 
+double ctrl_lowpass_gain(double dt, double tf)
+{
+    return tf > 0.0 ? dt / (tf + dt) : 1.0;
+}
+
 double ctrl_clamp(double v, double lim, unsigned flag, unsigned *flags)
 {
     if (v > lim) {

@@ -134,4 +134,9 @@ void ctrl_step(ctrl_t *self, const ctrl_ref_t *ref, const double x[MODEL_NX], do
 /** Clamps v to [-lim, lim]; sets `flag` in *flags when it clipped. */
 double ctrl_clamp(double v, double lim, unsigned flag, unsigned *flags);
 
+/** The gain of a first-order filter x_f += a (x - x_f) over dt [s] with time constant tf [s]
+ * (backward Euler, a = dt / (tf + dt)); 1 (no filter) when tf is not positive. The PID's
+ * derivative filter and the SMC's measurement filter. */
+double ctrl_lowpass_gain(double dt, double tf);
+
 #endif

@@ -48,7 +48,7 @@ static void pid_step(void *vself, const ctrl_ref_t *ref, const double x[MODEL_NX
         self->q_f = x[MX_Q];
         self->started = 1;
     }
-    const double a = self->tf > 0.0 ? dt / (self->tf + dt) : 1.0;
+    const double a = ctrl_lowpass_gain(dt, self->tf);
     self->r_f += a * (x[MX_R] - self->r_f);
     self->q_f += a * (x[MX_Q] - self->q_f);
 

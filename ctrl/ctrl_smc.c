@@ -50,6 +50,17 @@ static void set_plane(smc_plane_t *pl, const smc_plane_t *designed, const smc_pl
     pl->switching = pp->switching;
 }
 
+/* The law's only memory is its measurement filter: empty (NaN) after init and reset, so that
+ * the first measurement seeds it. */
+static void smc_reset(void *vself)
+{
+    ctrl_smc_t *self = vself;
+    for (int i = 0; i < 3; i++)
+        self->xh_f[i] = NAN;
+    for (int i = 0; i < 4; i++)
+        self->xv_f[i] = NAN;
+}
+
 static int smc_init(void *vself, const ctrl_config_t *cfg, const ctrl_design_t *design,
                     const model_params_t *vehicle)
 {
@@ -65,22 +76,18 @@ static int smc_init(void *vself, const ctrl_config_t *cfg, const ctrl_design_t *
     set_plane(&self->depth, &design->smc[1], &cfg->smc.depth);
     self->fin_limit = vehicle->fins.limit;
     self->tf = cfg->smc.measurement_filter;
+    smc_reset(self);
     return 0;
 }
 
-static void smc_reset(void *vself)
-{
-    ctrl_smc_t *self = vself;
-    self->started = 0; /* the law's only memory is its measurement filter */
-}
-
-/* One first-order filter step on n states (seeded with the first measurement, and again
- * where the filter holds a non-finite value, so that one bad sample is not kept); psi's
- * index (or -1) is filtered on the circle. */
-static void filter_states(double *xf, const double *x, int n, int i_psi, double a, int seed)
+/* One first-order filter step x_f += a (x - x_f) on n states; a state the filter does not
+ * hold yet (NaN: after a reset, or after a non-finite sample, which is thus not kept) takes
+ * the measurement, as do all with `copy` (no filter). psi's index (or -1) is filtered on the
+ * circle. */
+static void filter_states(double *xf, const double *x, int n, int i_psi, double a, int copy)
 {
     for (int i = 0; i < n; i++) {
-        if (seed || !isfinite(xf[i])) {
+        if (copy || !isfinite(xf[i])) {
             xf[i] = x[i];
         } else if (i == i_psi) {
             xf[i] = num_wrap_pi(xf[i] + a * num_wrap_pi(x[i] - xf[i]));
@@ -116,11 +123,10 @@ static void smc_step(void *vself, const ctrl_ref_t *ref, const double x[MODEL_NX
     double sh, sd, uh, ud;
     const double mh[3] = {x[MX_V], x[MX_R], x[MX_PSI]};
     const double mv[4] = {x[MX_W], x[MX_Q], x[MX_Z], x[MX_THETA]};
-    const int seed = !self->started || !(self->tf > 0.0);
-    const double a = seed ? 1.0 : dt / (self->tf + dt);
-    filter_states(self->xh_f, mh, 3, 2, a, seed);
-    filter_states(self->xv_f, mv, 4, -1, a, seed);
-    self->started = 1;
+    const int copy = !(self->tf > 0.0); /* T_f = 0: the law as printed, bit for bit */
+    const double a = ctrl_lowpass_gain(dt, self->tf);
+    filter_states(self->xh_f, mh, 3, 2, a, copy);
+    filter_states(self->xv_f, mv, 4, -1, a, copy);
     /* heading, Eqs. 5-8: x = [v r psi], x_d = [0 r_d psi_d] */
     const double *xh = self->xh_f;
     const double eh[3] = {xh[0], xh[1] - ref->r_d, num_wrap_pi(xh[2] - ref->psi_d)};

@@ -32,9 +32,8 @@ typedef struct {
     smc_plane_t depth;   /**< x = [w q z theta], sigma in m */
     double fin_limit;    /**< [rad] */
     double tf;           /**< measurement filter's time constant [s]; 0 = none */
-    double xh_f[3];      /**< filtered heading states [v r psi] [m/s, rad/s, rad] */
-    double xv_f[4];      /**< filtered depth states [w q z theta] [m/s, rad/s, m, rad] */
-    int started;         /**< the filter holds a measurement (0 after init and reset) */
+    double xh_f[3];      /**< filtered heading states [v r psi] [m/s, rad/s, rad]; NaN: empty */
+    double xv_f[4]; /**< filtered depth states [w q z theta] [m/s, rad/s, m, rad]; NaN: empty */
 } ctrl_smc_t;
 
 /** The switching function of Eq. 14: sat, sign or tanh of sigma / phi. */

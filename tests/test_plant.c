@@ -184,6 +184,7 @@ START_TEST(nonfinite_rhs_is_reported_as_such)
     double x0[MODEL_NX];
     fixture(&p, &s, &env, x0);
     const double fins[3] = {0.0, 1e-4, 5 * DEG}; /* below and above the re-init threshold */
+    int conv = 0, rhsf = 0;
     for (int c = 0; c < 3; c++) {
         static plant_t pl;
         ck_assert_int_eq(plant_init(&pl, &p, &s, &env, 0.0, x0), 0);
@@ -200,8 +201,12 @@ START_TEST(nonfinite_rhs_is_reported_as_such)
         ck_assert_msg(strstr(pl.err, "the right-hand side was not finite at t = 1.0") != NULL, "%s",
                       pl.err);
         ck_assert_msg(strstr(pl.err, "last good state at t = 1.000000 s") != NULL, "%s", pl.err);
+        conv += strstr(pl.err, "CV_CONV_FAILURE") != NULL;
+        rhsf += strstr(pl.err, "CV_RHSFUNC_FAIL") != NULL;
         plant_free(&pl);
     }
+    /* the premise: these commands reach both of CVODE's ways of saying it (SUNDIALS 6.4) */
+    ck_assert_msg(conv > 0 && rhsf > 0, "CV_CONV_FAILURE %d, CV_RHSFUNC_FAIL %d of 3", conv, rhsf);
 }
 END_TEST
 

@@ -263,8 +263,9 @@ static void write_standing(report_t *r)
                  "as the PID sees its rates (smc.measurement_filter: %.3g s conventional, %.3g s "
                  "proposed; 0 is none): without it a thin boundary layer passes the sensor noise "
                  "to the fins, which chatter between their limits about the trim elevator, and "
-                 "the unevenly clipped noise rectifies into a standing depth error (about 2 cm "
-                 "for the conventional SMC of issue 17); the GA tuned the proposed SMC with the "
+                 "the unevenly clipped noise rectifies into a standing depth error (the README's "
+                 "\"The trim\" has the figures with and without it); the GA tuned the proposed SMC "
+                 "with the "
                  "filter of its file in place. ",
                  tc, tg);
     report_para(r,
