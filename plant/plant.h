@@ -50,7 +50,7 @@ typedef struct {
     fin_cmd_t servo; /**< actuator output held over the current period */
     unsigned act_flags;
     double u_prev[5];   /**< held inputs of the previous period, for re-init decisions */
-    char err[768];      /**< why the last plant_step failed */
+    char err[1152];     /**< why the last plant_step failed (its parts fit: 1,115 at most) */
     int fault_nan;      /**< fault injection (tests): the thrust is NaN from fault_nan_t on */
     double fault_nan_t; /**< [s] */
     double rhs_bad_t;   /**< first time the right-hand side was not finite [s]; NaN: never */
