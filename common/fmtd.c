@@ -24,20 +24,39 @@ static inline uint64_t swar8(uint32_t v)
 }
 
 /* Writes the n digits of m (m < 10^17) at p; may write up to 24 bytes from p (the rest is
- * scratch that the caller overwrites or leaves beyond the end it returns). */
+ * scratch that the caller overwrites or leaves beyond the end it returns). The digits go
+ * from registers straight to p, the leading zeros shifted out of the words: building them
+ * in a scratch array and copying n of them out read back bytes that had just been stored at
+ * other offsets, which the CPU cannot forward from its store buffer (a stall on every
+ * number; put_digits was a fifth of auv-sim's CPU time with RK4). */
 static void put_digits(char *p, uint64_t m, int n)
 {
-    char t[48];
     const uint64_t hi = m / 100000000u;
     const uint32_t lo = (uint32_t)(m - hi * 100000000u);
+    const uint64_t wl = swar8(lo);
+    if (n <= 8) { /* 8 - n leading zeros: the lowest bytes of wl */
+        const uint64_t o = wl >> (8 * (8 - n));
+        memcpy(p, &o, 8);
+        return;
+    }
     const uint32_t h2 = (uint32_t)(hi / 100000000u); /* the 17th digit, 0..9 */
     const uint32_t h1 = (uint32_t)(hi - (uint64_t)h2 * 100000000u);
-    uint64_t w = swar8(lo);
-    memcpy(t + 16, &w, 8);
-    w = swar8(h1);
-    memcpy(t + 8, &w, 8);
-    t[7] = (char)('0' + h2);
-    memcpy(p, t + 24 - n, 24); /* the digits end at t + 24; t's tail is scratch */
+    const uint64_t wh = swar8(h1);
+    if (n == 17) {
+        *p = (char)('0' + h2);
+        memcpy(p + 1, &wh, 8);
+        memcpy(p + 9, &wl, 8);
+        return;
+    }
+    const int k = 16 - n; /* leading zeros in wh, 0..7 */
+    if (k == 0) {
+        memcpy(p, &wh, 8);
+        memcpy(p + 8, &wl, 8);
+        return;
+    }
+    const uint64_t o0 = (wh >> (8 * k)) | (wl << (64 - 8 * k)), o1 = wl >> (8 * k);
+    memcpy(p, &o0, 8);
+    memcpy(p + 8, &o1, 8);
 }
 
 static int n_digits(uint64_t m)

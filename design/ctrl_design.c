@@ -8,6 +8,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,13 +21,34 @@
 /* OpenBLAS, where it provides LAPACK, chooses its code path by its thread count, so that a
  * process bound to one core (under mpirun) and one with two cores got different last bits.
  * One thread everywhere: the same numbers in every setting, and no BLAS thread woken for
- * these 5x5 problems. Weak: absent with the reference BLAS, where the call is skipped. */
+ * these 5x5 problems. Weak: absent with the reference BLAS, where the calls are skipped.
+ *
+ * Setting the count is not enough: OpenBLAS starts its worker threads in its library
+ * constructor, before main, and an idle worker spins in sched_yield for about 2^28 cycles
+ * before it sleeps. In auv-sim's 0.1 s runs on two cores that worker took a core from the
+ * CSV writer (a quarter of a run's samples in sched_yield). The environment comes too late
+ * to stop it too: the variable must be set before the constructor, and glibc resets environ
+ * after an executable's .preinit_array runs. So the pool is shut down here, once the count
+ * is 1: blas_thread_shutdown_ is what OpenBLAS's own fork handler calls (it joins the
+ * workers). Once per process (pthread_once: the GA and auv-mc design in several threads at
+ * once): openblas_set_num_threads starts the pool again where it finds it shut down, so
+ * calling both at every design made and joined a thread per design (25 threads made by 20
+ * runs of auv-mc against 9). With the count at 1, no later LAPACK call uses the pool. */
 extern void openblas_set_num_threads(int n) __attribute__((weak));
+extern int blas_thread_shutdown_(void) __attribute__((weak));
 
-static void blas_one_thread(void)
+static void blas_one_thread_once(void)
 {
     if (openblas_set_num_threads != NULL)
         openblas_set_num_threads(1);
+    if (blas_thread_shutdown_ != NULL)
+        blas_thread_shutdown_();
+}
+
+static void blas_one_thread(void)
+{
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, blas_one_thread_once);
 }
 
 int smc_design_trim(const smc_params_t *p, const model_params_t *vehicle, design_trim_t *t)

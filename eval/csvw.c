@@ -8,7 +8,14 @@
 #include "common/fmtd.h"
 #include "common/log.h"
 
-enum { BLOCK_ROWS = 512, NBLOCKS = 8 };
+/* Rows are handed over in blocks of BLOCK_ROWS, into a ring of NBLOCKS. NWRITERS threads
+ * take the blocks in turn, format each into a text buffer of their own, and write it with
+ * one fwrite when every earlier block has been written: the file is the bytes one thread
+ * would write, in order. Two formatters, because the formatting (about 40 ns a number, 31
+ * numbers a row) costs more than the simulation of the row with RK4, and one write per
+ * block, because a fwrite per row through stdio's 4 KiB buffer made 5,600 write calls for
+ * scenario 1's 23 MB (0.06-0.1 s of system time in a 0.12 s run). */
+enum { BLOCK_ROWS = 512, NBLOCKS = 8, NWRITERS = 2 };
 
 struct csvw {
     FILE *f;
@@ -17,53 +24,81 @@ struct csvw {
     double *rows;      /* NBLOCKS blocks of BLOCK_ROWS rows of ncols values */
     int fill[NBLOCKS]; /* rows in each block handed over (0: free) */
     int head;          /* the block the simulation fills */
-    int tail;          /* the block the writer writes next */
     int nrow;          /* rows filled in the head block */
-    int full;          /* blocks handed over and not yet written */
+    long handed;       /* blocks handed over so far; block s is rows + (s % NBLOCKS) */
+    long claimed;      /* ... taken by a formatter */
+    long written;      /* ... written: block s is written when written == s */
     int done;          /* no more rows */
     int err;           /* a write failed (errno) */
     pthread_mutex_t mu;
-    pthread_cond_t cv; /* a block was handed over, or freed, or done */
-    pthread_t th;
-    char line[CSVW_MAX_COLS * (FMTD_MAX + 1) + 2];
+    pthread_cond_t cv; /* a block was handed over, claimed, written or freed; or done */
+    int nth;           /* formatter threads started */
+    pthread_t th[NWRITERS];
+    size_t text_cap;      /* bytes of each text buffer: a block's longest text */
+    char *text[NWRITERS]; /* each formatter's text */
 };
 
-static void write_block(csvw_t *w, const double *v, int n)
+/* Formats n rows at v into text; returns the bytes. */
+static size_t format_block(const csvw_t *w, const double *v, int n, char *text)
 {
+    char *p = text;
     for (int r = 0; r < n; r++, v += w->ncols) {
-        char *p = w->line;
         for (int i = 0; i < w->ncols; i++) {
             if (i > 0)
                 *p++ = ',';
             p = w->is_uint[i] ? fmtd_put_uint(p, (unsigned)v[i]) : fmtd_put(p, v[i]);
         }
         *p++ = '\n';
-        const size_t len = (size_t)(p - w->line);
-        if (fwrite(w->line, 1, len, w->f) != len && w->err == 0)
-            w->err = errno ? errno : EIO;
     }
+    return (size_t)(p - text);
 }
+
+struct writer_arg {
+    csvw_t *w;
+    char *text;
+};
 
 static void *writer(void *arg)
 {
-    csvw_t *w = arg;
+    csvw_t *w = ((struct writer_arg *)arg)->w;
+    char *text = ((struct writer_arg *)arg)->text;
+    free(arg);
     pthread_mutex_lock(&w->mu);
     for (;;) {
-        while (w->full == 0 && !w->done)
+        while (w->claimed == w->handed && !w->done)
             pthread_cond_wait(&w->cv, &w->mu);
-        if (w->full == 0)
+        if (w->claimed == w->handed)
             break; /* done, and nothing left */
-        const int b = w->tail, n = w->fill[b];
+        const long s = w->claimed++;
+        const int b = (int)(s % NBLOCKS), n = w->fill[b];
         pthread_mutex_unlock(&w->mu);
-        write_block(w, w->rows + (size_t)b * BLOCK_ROWS * (size_t)w->ncols, n);
+        const size_t len =
+            format_block(w, w->rows + (size_t)b * BLOCK_ROWS * (size_t)w->ncols, n, text);
         pthread_mutex_lock(&w->mu);
+        while (w->written != s)
+            pthread_cond_wait(&w->cv, &w->mu);
+        pthread_mutex_unlock(&w->mu);
+        /* alone here: no other block is written before written moves on */
+        errno = 0;
+        const int bad = fwrite(text, 1, len, w->f) != len;
+        const int e = errno ? errno : EIO;
+        pthread_mutex_lock(&w->mu);
+        if (bad && w->err == 0)
+            w->err = e;
         w->fill[b] = 0;
-        w->tail = (b + 1) % NBLOCKS;
-        w->full--;
+        w->written++;
         pthread_cond_broadcast(&w->cv);
     }
     pthread_mutex_unlock(&w->mu);
     return NULL;
+}
+
+static void free_writer(csvw_t *w)
+{
+    for (int i = 0; i < NWRITERS; i++)
+        free(w->text[i]);
+    free(w->rows);
+    free(w);
 }
 
 csvw_t *csvw_open(FILE *f, int ncols, const unsigned char *is_uint)
@@ -73,30 +108,48 @@ csvw_t *csvw_open(FILE *f, int ncols, const unsigned char *is_uint)
     csvw_t *w = calloc(1, sizeof *w);
     if (w == NULL)
         return NULL;
+    w->text_cap = (size_t)BLOCK_ROWS * ((size_t)ncols * (FMTD_MAX + 1) + 1);
     w->rows = malloc((size_t)NBLOCKS * BLOCK_ROWS * (size_t)ncols * sizeof *w->rows);
-    if (w->rows == NULL) {
-        free(w);
+    int ok = w->rows != NULL;
+    for (int i = 0; ok && i < NWRITERS; i++)
+        ok = (w->text[i] = malloc(w->text_cap)) != NULL;
+    if (!ok) {
+        free_writer(w);
         return NULL;
     }
     w->f = f;
     w->ncols = ncols;
     memcpy(w->is_uint, is_uint, (size_t)ncols);
     if (pthread_mutex_init(&w->mu, NULL) != 0) {
-        free(w->rows);
-        free(w);
+        free_writer(w);
         return NULL;
     }
     int rc = pthread_cond_init(&w->cv, NULL);
-    if (rc == 0) {
-        rc = pthread_create(&w->th, NULL, writer, w);
-        if (rc != 0)
-            pthread_cond_destroy(&w->cv);
-    }
     if (rc != 0) {
-        log_warn("csv writer: no thread (%s): the rows are written in line", strerror(rc));
         pthread_mutex_destroy(&w->mu);
-        free(w->rows);
-        free(w);
+        free_writer(w);
+        return NULL;
+    }
+    /* one formatter is enough to be correct; a second is for speed */
+    for (int i = 0; i < NWRITERS; i++) {
+        struct writer_arg *a = malloc(sizeof *a);
+        rc = a == NULL ? ENOMEM : 0;
+        if (a != NULL) {
+            a->w = w;
+            a->text = w->text[i];
+            rc = pthread_create(&w->th[w->nth], NULL, writer, a);
+            if (rc != 0)
+                free(a);
+        }
+        if (rc != 0)
+            break;
+        w->nth++;
+    }
+    if (w->nth == 0) {
+        log_warn("csv writer: no thread (%s): the rows are written in line", strerror(rc));
+        pthread_cond_destroy(&w->cv);
+        pthread_mutex_destroy(&w->mu);
+        free_writer(w);
         return NULL;
     }
     return w;
@@ -112,7 +165,7 @@ static void hand_over(csvw_t *w)
 {
     pthread_mutex_lock(&w->mu);
     w->fill[w->head] = w->nrow;
-    w->full++;
+    w->handed++;
     pthread_cond_broadcast(&w->cv);
     w->head = (w->head + 1) % NBLOCKS;
     while (w->fill[w->head] != 0)
@@ -135,12 +188,12 @@ int csvw_close(csvw_t *w)
     w->done = 1;
     pthread_cond_broadcast(&w->cv);
     pthread_mutex_unlock(&w->mu);
-    pthread_join(w->th, NULL);
+    for (int i = 0; i < w->nth; i++)
+        pthread_join(w->th[i], NULL);
     const int err = w->err;
     pthread_cond_destroy(&w->cv);
     pthread_mutex_destroy(&w->mu);
-    free(w->rows);
-    free(w);
+    free_writer(w);
     if (err != 0) {
         errno = err;
         return -1;

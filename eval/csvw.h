@@ -1,12 +1,12 @@
 /**
  * @file csvw.h
- * @brief A run's CSV rows, formatted and written on a thread of their own.
+ * @brief A run's CSV rows, formatted and written on threads of their own.
  *
  * The numbers of a row, each the shortest decimal that reads back to its double
- * (common/fmtd.h), cost about as much as the simulation of its sample with RK4; on a machine
- * with a second core the writer thread does that beside the simulation. The rows come out
- * in order, byte for byte as one thread would write them. Rows are handed over in blocks:
- * the simulation waits only when every block is full.
+ * (common/fmtd.h), cost more than the simulation of its sample with RK4; two formatter
+ * threads do that beside the simulation, a block each in turn. The rows come out in order,
+ * byte for byte as one thread would write them, one write per block. Rows are handed over in
+ * blocks: the simulation waits only when every block is full.
  */
 #ifndef AUV_CSVW_H
 #define AUV_CSVW_H

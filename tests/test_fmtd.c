@@ -1,5 +1,6 @@
 /* The CSV number writer: every double reads back to itself, in the fewest digits, laid out
  * as printf's %.17g would. */
+#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -159,11 +160,12 @@ START_TEST(layout_is_printfs)
 }
 END_TEST
 
-/* The writer thread's file is the one a single thread writes: every row, in order, over many
- * blocks and a last one part full. */
+/* The writer threads' file is the one a single thread writes: every row, in order, over many
+ * blocks (more than the ring holds, so that blocks are reused while the two formatters take
+ * them in turn) and a last one part full. */
 START_TEST(threaded_writer_matches_in_line)
 {
-    enum { NCOL = 7, NROW = 3001 };
+    enum { NCOL = 7, NROW = 9001 };
     const unsigned char is_uint[NCOL] = {0, 0, 1, 0, 0, 0, 1};
     FILE *a = tmpfile(), *b = tmpfile();
     ck_assert(a != NULL && b != NULL);
@@ -202,6 +204,30 @@ START_TEST(threaded_writer_matches_in_line)
 }
 END_TEST
 
+/* A write that fails (a full disk: /dev/full) is reported by csvw_close, with its errno,
+ * and the writer still takes every row handed to it and stops. */
+START_TEST(threaded_writer_reports_a_failed_write)
+{
+    enum { NCOL = 5, NROW = 5000 };
+    const unsigned char is_uint[NCOL] = {0};
+    FILE *f = fopen("/dev/full", "w");
+    if (f == NULL)
+        return; /* no /dev/full here: nothing to test it with */
+    csvw_t *w = csvw_open(f, NCOL, is_uint);
+    ck_assert(w != NULL);
+    for (int k = 0; k < NROW; k++) {
+        double *v = csvw_row(w);
+        for (int i = 0; i < NCOL; i++)
+            v[i] = 1.0 / (k + i + 1);
+        csvw_commit(w);
+    }
+    errno = 0;
+    ck_assert_int_eq(csvw_close(w), -1);
+    ck_assert_int_eq(errno, ENOSPC);
+    fclose(f);
+}
+END_TEST
+
 Suite *fmtd_suite(void)
 {
     Suite *s = suite_create("fmtd");
@@ -211,6 +237,7 @@ Suite *fmtd_suite(void)
     tcase_add_test(tc, subnormals_and_edges_read_back);
     tcase_add_test(tc, layout_is_printfs);
     tcase_add_test(tc, threaded_writer_matches_in_line);
+    tcase_add_test(tc, threaded_writer_reports_a_failed_write);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -27,10 +27,13 @@ EON
 REPS=${BENCH_REPS:-5}
 # the median of the numbers on standard input
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-# the wall time [s] of a whole command (GNU time)
+# the wall time [s] of a whole command, to 0.1 ms (GNU time's %e has 10 ms steps, a seventh of
+# an auv-sim run with RK4)
 wall_of() {
-    /usr/bin/time -f "%e" -o "$OUT/wall.txt" "$@" >/dev/null 2>&1 || { echo "  failed: $*" >&2; return 1; }
-    cat "$OUT/wall.txt"
+    t0=$(date +%s%N)
+    "$@" >/dev/null 2>&1 || { echo "  failed: $*" >&2; return 1; }
+    t1=$(date +%s%N)
+    awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f\n", (b - a) / 1e9 }'
 }
 
 echo "== 1. plant integration"
@@ -38,8 +41,11 @@ echo "== 1. plant integration"
 echo
 echo "== 1b. auv-sim, the whole process as a user runs it: closed loop, proposed SMC, scenario 1"
 echo "       (450 s), writing its CSV; median of $REPS; baseline: bench-plant's open loop above"
+echo "       (each run writes a new file: the last run's is removed before the clock starts, since"
+echo "       replacing 23 MB costs ext4 another 15-30 ms to free its blocks, not the simulator's work)"
 for m in cvode rk4; do
     w=$(for i in $(seq "$REPS"); do
+        rm -f "$OUT/sim-$m.csv"
         wall_of "$BIN/auv-sim" --controller config/controller/smc-ga.yaml \
             --scenario config/scenario/scenario-1.yaml --integrator "$m" --out "$OUT/sim-$m.csv" -q
     done | median)
@@ -237,14 +243,15 @@ echo
 echo "== 7. CPU time against wall time: a tool asks for its threads and no BLAS thread spins"
 # GNU time (package time) gives a command's user and system time; a tool's CPU time should be
 # its wall time times the threads it asked for (OpenBLAS, where it provides LAPACK, starts a
-# thread per core at load; the design asks it for one and no work wakes the others)
+# thread per core at load; the design asks it for one and shuts the others down). auv-sim's
+# CSV formatters wait for rows: with CVODE they are idle most of the run.
 cpu_of() { # command... -> "wall cpu" [s]
     /usr/bin/time -f "%e %U %S" -o "$OUT/time.txt" "$@" >/dev/null 2>&1
     awk '{ printf "%.2f %.2f", $1, $2 + $3 }' "$OUT/time.txt"
 }
 set -- $(cpu_of "$BIN/auv-sim" --controller config/controller/smc-ga.yaml \
     --scenario config/scenario/scenario-1.yaml --out "$OUT/sim-cpu.csv" -q)
-echo "  auv-sim, scenario 1 (1 thread):      wall $1 s, CPU $2 s, ratio $(awk -v w="$1" -v c="$2" 'BEGIN{printf "%.2f", c / w}')"
+echo "  auv-sim, scenario 1 (CVODE; 1 thread and 2 CSV formatters): wall $1 s, CPU $2 s, ratio $(awk -v w="$1" -v c="$2" 'BEGIN{printf "%.2f", c / w}')"
 set -- $(cpu_of "$BIN/auv-mc" --controller config/controller/smc-ga.yaml \
     --scenario config/scenario/test-case-1.yaml --runs 200 --integrator rk4 --jobs 2 \
     --out "$OUT/mc-cpu" -q)
