@@ -33,14 +33,18 @@
  * workers). Once per process (pthread_once: the GA and auv-mc design in several threads at
  * once): openblas_set_num_threads starts the pool again where it finds it shut down, so
  * calling both at every design made and joined a thread per design (25 threads made by 20
- * runs of auv-mc against 9). With the count at 1, no later LAPACK call uses the pool. */
+ * runs of auv-mc against 9). With the count at 1, no later LAPACK call uses the pool.
+ * That is OpenBLAS's pthreads build (openblas_get_parallel() == 1, Debian's default). Its
+ * OpenMP build keeps the count per calling thread (omp_set_num_threads), so there every
+ * design sets it in its own thread, as before, and no pool is shut down; its serial build
+ * has no threads to set. */
 extern void openblas_set_num_threads(int n) __attribute__((weak));
+extern int openblas_get_parallel(void) __attribute__((weak));
 extern int blas_thread_shutdown_(void) __attribute__((weak));
 
-static void blas_one_thread_once(void)
+static void blas_pool_down(void)
 {
-    if (openblas_set_num_threads != NULL)
-        openblas_set_num_threads(1);
+    openblas_set_num_threads(1);
     if (blas_thread_shutdown_ != NULL)
         blas_thread_shutdown_();
 }
@@ -48,7 +52,13 @@ static void blas_one_thread_once(void)
 static void blas_one_thread(void)
 {
     static pthread_once_t once = PTHREAD_ONCE_INIT;
-    pthread_once(&once, blas_one_thread_once);
+    if (openblas_set_num_threads == NULL)
+        return; /* not OpenBLAS */
+    const int parallel = openblas_get_parallel != NULL ? openblas_get_parallel() : -1;
+    if (parallel == 1)
+        pthread_once(&once, blas_pool_down);
+    else if (parallel != 0)
+        openblas_set_num_threads(1); /* OpenMP (2), or a build that does not say */
 }
 
 int smc_design_trim(const smc_params_t *p, const model_params_t *vehicle, design_trim_t *t)

@@ -117,15 +117,20 @@ csvw_t *csvw_open(FILE *f, int ncols, const unsigned char *is_uint)
         free_writer(w);
         return NULL;
     }
+    int rc;
     w->f = f;
     w->ncols = ncols;
     memcpy(w->is_uint, is_uint, (size_t)ncols);
-    if (pthread_mutex_init(&w->mu, NULL) != 0) {
+    if ((rc = pthread_mutex_init(&w->mu, NULL)) != 0) {
+        log_warn("csv writer: pthread_mutex_init failed (%s): the rows are written in line",
+                 strerror(rc));
         free_writer(w);
         return NULL;
     }
-    int rc = pthread_cond_init(&w->cv, NULL);
+    rc = pthread_cond_init(&w->cv, NULL);
     if (rc != 0) {
+        log_warn("csv writer: pthread_cond_init failed (%s): the rows are written in line",
+                 strerror(rc));
         pthread_mutex_destroy(&w->mu);
         free_writer(w);
         return NULL;
@@ -145,6 +150,9 @@ csvw_t *csvw_open(FILE *f, int ncols, const unsigned char *is_uint)
             break;
         w->nth++;
     }
+    if (w->nth > 0 && w->nth < NWRITERS)
+        log_warn("csv writer: a second formatter thread could not start (%s): one formats",
+                 strerror(rc));
     if (w->nth == 0) {
         log_warn("csv writer: no thread (%s): the rows are written in line", strerror(rc));
         pthread_cond_destroy(&w->cv);

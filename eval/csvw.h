@@ -30,7 +30,9 @@ double *csvw_row(csvw_t *w);
 void csvw_commit(csvw_t *w);
 /**
  * Writes the rows still held, stops the thread and frees the writer.
- * @return 0, or -1 when a write failed (errno as fwrite left it)
+ * @return 0, or -1 when a write failed (errno as fwrite left it). What stdio still buffers
+ *         after the last block (under its buffer's size) is the caller's to flush and check
+ *         (fflush, fclose), as for anything else written to f.
  */
 int csvw_close(csvw_t *w);
 

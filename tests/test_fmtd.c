@@ -160,47 +160,66 @@ START_TEST(layout_is_printfs)
 }
 END_TEST
 
+/* Row k's values: is_uint columns small integers, the others from r; in the row blocks of
+ * 512 (eval/csvw.c's) that are odd, zeros, which format in a fraction of the time. */
+static void fill_row(double *v, int ncol, const unsigned char *is_uint, int k, rng_t *r)
+{
+    const int cheap = (k / 512) % 2 == 1;
+    for (int i = 0; i < ncol; i++)
+        v[i] = is_uint[i] ? (double)(rng_next(r) % 64u) : cheap ? 0.0 : rng_normal(r) * k;
+}
+
 /* The writer threads' file is the one a single thread writes: every row, in order, over many
- * blocks (more than the ring holds, so that blocks are reused while the two formatters take
- * them in turn) and a last one part full. */
+ * blocks (more than the ring holds, so that blocks are reused) and a last one part full. The
+ * rows are only filled here, faster than a formatter formats them, and every other block is
+ * cheap to format: a formatter with a cheap block finishes before the one with the block
+ * ahead of it, and must wait for its turn to write. (With that wait taken out of csvw.c,
+ * this test failed in 6 runs of 6.) The file written in line is made afterwards from the
+ * same seed. */
 START_TEST(threaded_writer_matches_in_line)
 {
-    enum { NCOL = 7, NROW = 9001 };
+    enum { NCOL = 7, NROW = 9001, REPS = 5 };
     const unsigned char is_uint[NCOL] = {0, 0, 1, 0, 0, 0, 1};
-    FILE *a = tmpfile(), *b = tmpfile();
-    ck_assert(a != NULL && b != NULL);
-    csvw_t *w = csvw_open(a, NCOL, is_uint);
-    ck_assert(w != NULL);
-    rng_t r;
-    rng_seed(&r, 3);
-    for (int k = 0; k < NROW; k++) {
-        double *v = csvw_row(w);
-        char line[NCOL * (FMTD_MAX + 1) + 2], *p = line;
-        for (int i = 0; i < NCOL; i++) {
-            v[i] = is_uint[i] ? (double)(rng_next(&r) % 64u) : rng_normal(&r) * k;
-            if (i > 0)
-                *p++ = ',';
-            p = is_uint[i] ? fmtd_put_uint(p, (unsigned)v[i]) : fmtd_put(p, v[i]);
+    for (int rep = 0; rep < REPS; rep++) {
+        FILE *a = tmpfile(), *b = tmpfile();
+        ck_assert(a != NULL && b != NULL);
+        csvw_t *w = csvw_open(a, NCOL, is_uint);
+        ck_assert(w != NULL);
+        rng_t r;
+        rng_seed(&r, 3 + (uint64_t)rep);
+        for (int k = 0; k < NROW; k++) {
+            fill_row(csvw_row(w), NCOL, is_uint, k, &r);
+            csvw_commit(w);
         }
-        *p++ = '\n';
-        ck_assert_uint_eq(fwrite(line, 1, (size_t)(p - line), b), (size_t)(p - line));
-        csvw_commit(w);
+        ck_assert_int_eq(csvw_close(w), 0);
+        rng_seed(&r, 3 + (uint64_t)rep);
+        for (int k = 0; k < NROW; k++) {
+            double v[NCOL];
+            fill_row(v, NCOL, is_uint, k, &r);
+            char line[NCOL * (FMTD_MAX + 1) + 2], *p = line;
+            for (int i = 0; i < NCOL; i++) {
+                if (i > 0)
+                    *p++ = ',';
+                p = is_uint[i] ? fmtd_put_uint(p, (unsigned)v[i]) : fmtd_put(p, v[i]);
+            }
+            *p++ = '\n';
+            ck_assert_uint_eq(fwrite(line, 1, (size_t)(p - line), b), (size_t)(p - line));
+        }
+        const long na = ftell(a), nb = ftell(b);
+        ck_assert_int_gt(nb, NROW * NCOL);
+        ck_assert_int_eq(na, nb);
+        rewind(a);
+        rewind(b);
+        int lines = 0, ca, cb;
+        while ((ca = fgetc(a)) != EOF) {
+            cb = fgetc(b);
+            ck_assert_msg(ca == cb, "repetition %d: the files differ at line %d", rep, lines + 1);
+            lines += ca == '\n';
+        }
+        ck_assert_int_eq(lines, NROW);
+        fclose(a);
+        fclose(b);
     }
-    ck_assert_int_eq(csvw_close(w), 0);
-    const long na = ftell(a), nb = ftell(b);
-    ck_assert_int_gt(nb, NROW * NCOL);
-    ck_assert_int_eq(na, nb);
-    rewind(a);
-    rewind(b);
-    int lines = 0, ca, cb;
-    while ((ca = fgetc(a)) != EOF) {
-        cb = fgetc(b);
-        ck_assert_int_eq(ca, cb);
-        lines += ca == '\n';
-    }
-    ck_assert_int_eq(lines, NROW);
-    fclose(a);
-    fclose(b);
 }
 END_TEST
 

@@ -28,13 +28,20 @@ REPS=${BENCH_REPS:-5}
 # the median of the numbers on standard input
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 # the wall time [s] of a whole command, to 0.1 ms (GNU time's %e has 10 ms steps, a seventh of
-# an auv-sim run with RK4)
+# an auv-sim run with RK4), less the start of the second date (CLOCK_BIAS, measured below:
+# about 2 ms here)
+CLOCK_BIAS=0
 wall_of() {
     t0=$(date +%s%N)
     "$@" >/dev/null 2>&1 || { echo "  failed: $*" >&2; return 1; }
     t1=$(date +%s%N)
-    awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f\n", (b - a) / 1e9 }'
+    awk -v a="$t0" -v b="$t1" -v c="$CLOCK_BIAS" 'BEGIN { printf "%.4f\n", (b - a - c) / 1e9 }'
 }
+CLOCK_BIAS=$(for i in 1 2 3 4 5 6 7; do
+    t0=$(date +%s%N)
+    t1=$(date +%s%N)
+    echo $((t1 - t0))
+done | median)
 
 echo "== 1. plant integration"
 "$BIN/bench-plant" | tee "$OUT/bench-plant.txt"
