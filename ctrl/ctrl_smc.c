@@ -15,8 +15,8 @@
  * every state it uses. Without it the thin boundary layer (eta/phi = 25 1/s in depth and
  * 100 1/s in heading in the conventional SMC) passes the sensor noise through S straight to the
  * fins, which then chatter between the +-20 deg limits about a -5.85 deg trim; clipped unevenly,
- * the noise rectifies into a standing depth error of about 2 cm. T_f = 0 is the law as printed, bit
- * for bit. */
+ * the noise rectifies into a standing depth error (-1.95 cm on test case 1, -1.84 cm on
+ * scenario 1, without the filter). T_f = 0 is the law as printed, bit for bit. */
 #include <errno.h>
 #include <math.h>
 #include <string.h>

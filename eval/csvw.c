@@ -8,9 +8,9 @@
 #include "common/fmtd.h"
 #include "common/log.h"
 
-/* Rows are handed over in blocks of BLOCK_ROWS, into a ring of NBLOCKS. NWRITERS threads
- * take the blocks in turn, format each into a text buffer of their own, and write it with
- * one fwrite when every earlier block has been written: the file is the bytes one thread
+/* Rows are handed over in blocks of BLOCK_ROWS, into a ring of NBLOCKS. Of NWRITERS threads,
+ * whichever is free takes the next block, formats it into a text buffer of its own, and writes
+ * it with one fwrite when every earlier block has been written: the file is the bytes one thread
  * would write, in order. Two formatters, because the formatting (about 40 ns a number, 31
  * numbers a row) costs more than the simulation of the row with RK4, and one write per
  * block, because a fwrite per row through stdio's 4 KiB buffer made 5,600 write calls for

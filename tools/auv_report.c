@@ -265,8 +265,7 @@ static void write_standing(report_t *r)
                  "to the fins, which chatter between their limits about the trim elevator, and "
                  "the unevenly clipped noise rectifies into a standing depth error (the README's "
                  "\"The trim\" has the figures with and without it); the GA tuned the proposed SMC "
-                 "with the "
-                 "filter of its file in place. ",
+                 "with the filter of its file in place. ",
                  tc, tg);
     report_para(r,
                 "%s is %+.1f N buoyant, and propeller torque rolls it: every controller holds a "
