@@ -75,6 +75,12 @@ for k in heading depth rudder elevator J_horizontal J_vertical overshoot_pct_ste
         bad "metrics JSON lacks \"$k\""
 done
 expect_rc 2 "--metrics open loop" "$SIM" --open-loop direct --metrics "$T/x.json"
+# a full disk: the CSV's writer threads report it, named by its file, and the run fails
+if [ -w /dev/full ]; then
+    expect_rc 1 "CSV on a full disk" "$SIM" --controller config/controller/smc.yaml \
+        --scenario config/scenario/test-case-1.yaml --integrator rk4 --out /dev/full
+    one_line_err "CSV on a full disk" "^auv-sim: error: /dev/full: closedloop: writing the CSV failed: No space left on device"
+fi
 printf 'type: smc\nname: x\nsmc:\n  heading: {poles: [-1], eta: 1, phi: 1}\n  depth: {poles: [-1, -2, -3], eta: 1, phi: 1}\n' >"$T/badc.yaml"
 expect_rc 2 "bad controller" "$SIM" --controller "$T/badc.yaml" --scenario config/scenario/test-case-1.yaml
 one_line_err "bad controller" "$T/badc.yaml:4:20: controller.smc.heading.poles: 1 poles given, 2 needed"

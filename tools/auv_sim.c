@@ -133,7 +133,10 @@ static int run_closed_loop(const cl_setup_t *su, FILE *out, const char *out_file
     int rc = closedloop_run(su, out, &tr, &g_stop, err, sizeof err);
     const double wall = now_s() - w0;
     if (rc < 0) {
-        log_error("%s", err);
+        if (ferror(out)) /* the CSV's write failed (a full disk): say which file */
+            log_error("%s: %s", out_file ? out_file : "standard output", err);
+        else
+            log_error("%s", err);
         closedloop_free(&tr);
         return 1;
     }
